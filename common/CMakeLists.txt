@@ -1,0 +1,16 @@
+add_library(lsnav_common STATIC
+  cli/command_line.cc
+  config/config_override.cc
+  config/config_validator.cc
+  config/data_path.cc
+  config/experiment_config.cc
+  config/text_proto_file.cc
+  logging/process_logger.cc)
+target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(lsnav_common PRIVATE LSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI11)
+
+lsnav_add_test(common_test
+  SOURCES config/config_override_test.cc config/config_validator_test.cc
+          config/experiment_config_test.cc config/text_proto_file_test.cc
+  LIBS lsnav_common)

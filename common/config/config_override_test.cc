@@ -1,0 +1,66 @@
+#include "common/config/config_override.h"
+
+#include <gtest/gtest.h>
+
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::common {
+namespace {
+
+TEST(ConfigOverride, SetsNestedScalarAndKeepsSiblings) {
+  proto::ExperimentConfig config;
+  config.mutable_env()->mutable_reward()->set_r_goal(100);
+  std::string error;
+  ASSERT_TRUE(ApplyOverride("env.reward.r_lost=-7.5", &config, &error)) << error;
+  EXPECT_EQ(config.env().reward().r_lost(), -7.5);
+  EXPECT_EQ(config.env().reward().r_goal(), 100);
+}
+
+TEST(ConfigOverride, ReplacesRepeatedField) {
+  proto::ExperimentConfig config;
+  config.mutable_env()->mutable_actions()->add_angular_velocities(9);
+  std::string error;
+  ASSERT_TRUE(ApplyOverride("env.actions.angular_velocities=[-1, 1]", &config, &error)) << error;
+  ASSERT_EQ(config.env().actions().angular_velocities_size(), 2);
+  EXPECT_EQ(config.env().actions().angular_velocities(0), -1);
+}
+
+TEST(ConfigOverride, StringsAndEnumsNeedNoQuotes) {
+  proto::ExperimentConfig config;
+  std::string error;
+  ASSERT_TRUE(ApplyOverride("simulator.map=corridor", &config, &error)) << error;
+  ASSERT_TRUE(ApplyOverride("localisation.pose_source=GROUND_TRUTH", &config, &error)) << error;
+  EXPECT_EQ(config.simulator().map(), "corridor");
+  EXPECT_EQ(config.localisation().pose_source(), proto::GROUND_TRUTH);
+}
+
+TEST(ConfigOverride, UnknownFieldIsNamed) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(ApplyOverride("env.rewards.r_lost=1", &config, &error));
+  EXPECT_EQ(error, "--set env.rewards.r_lost=1: env.rewards: no such field in lsnav.proto.EnvOptions");
+}
+
+TEST(ConfigOverride, BadValueIsReported) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(ApplyOverride("env.reward.r_lost=lots", &config, &error));
+  EXPECT_NE(error.find("bad value 'lots' for env.reward.r_lost"), std::string::npos) << error;
+}
+
+TEST(ConfigOverride, MissingEqualsIsReported) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(ApplyOverride("env.reward.r_lost", &config, &error));
+  EXPECT_EQ(error, "--set env.reward.r_lost: expected field.path=value");
+}
+
+TEST(ConfigOverride, CannotDescendIntoScalar) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(ApplyOverride("seed.x=1", &config, &error));
+  EXPECT_NE(error.find("seed is not a message"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace lsnav::common

@@ -1,0 +1,230 @@
+#include "common/config/config_validator.h"
+
+#include <fmt/format.h>
+
+#include <regex>
+
+namespace lsnav::common {
+namespace {
+
+// Collects violations under a field-path prefix ("env.reward.").
+class Rules {
+ public:
+  Rules(std::vector<std::string>* errors, std::string prefix)
+      : errors_(errors), prefix_(std::move(prefix)) {}
+
+  Rules Sub(const std::string& name) const { return Rules(errors_, prefix_ + name + "."); }
+
+  void Fail(const std::string& field, const std::string& rule) const {
+    errors_->push_back(prefix_ + field + ": " + rule);
+  }
+  template <typename T>
+  void Check(bool ok, const std::string& field, const std::string& rule, T got) const {
+    if (!ok) Fail(field, fmt::format("{}, got {}", rule, got));
+  }
+  void Positive(const std::string& field, double v) const { Check(v > 0, field, "must be > 0", v); }
+  void NonNegative(const std::string& field, double v) const {
+    Check(v >= 0, field, "must be >= 0", v);
+  }
+  void Negative(const std::string& field, double v) const { Check(v < 0, field, "must be < 0", v); }
+  void AtLeast(const std::string& field, long long v, long long min) const {
+    Check(v >= min, field, fmt::format("must be >= {}", min), v);
+  }
+  void Closed(const std::string& field, double v, double lo, double hi) const {
+    Check(v >= lo && v <= hi, field, fmt::format("must be in [{}, {}]", lo, hi), v);
+  }
+  void Open(const std::string& field, double v, double lo, double hi) const {
+    Check(v > lo && v < hi, field, fmt::format("must be in ({}, {})", lo, hi), v);
+  }
+  void EnumSet(const std::string& field, int v) const {
+    if (v == 0) Fail(field, "must be set");
+  }
+
+ private:
+  std::vector<std::string>* errors_;
+  std::string prefix_;
+};
+
+void ValidateSimulator(const proto::SimulatorOptions& o, const Rules& r) {
+  if (o.map().empty()) r.Fail("map", "must name a map");
+  r.Positive("scan_period_s", o.scan_period_s());
+  r.AtLeast("physics_substeps", o.physics_substeps(), 1);
+  r.AtLeast("velocity_iterations", o.velocity_iterations(), 1);
+  r.AtLeast("position_iterations", o.position_iterations(), 1);
+}
+
+void ValidateRobot(const proto::RobotOptions& o, const Rules& r) {
+  r.Positive("radius_m", o.radius_m());
+  r.Positive("max_linear_velocity", o.max_linear_velocity());
+  r.Positive("max_angular_velocity", o.max_angular_velocity());
+}
+
+void ValidateLidar(const proto::LidarOptions& o, const Rules& r) {
+  r.AtLeast("num_samples", o.num_samples(), 8);
+  r.AtLeast("num_beams", o.num_beams(), 1);
+  if (o.num_beams() > 0 && o.num_samples() % o.num_beams() != 0) {
+    r.Fail("num_beams", fmt::format("must divide lidar.num_samples ({}), got {}",
+                                    o.num_samples(), o.num_beams()));
+  }
+  r.Positive("range_min_m", o.range_min_m());
+  r.Check(o.range_max_m() > o.range_min_m(), "range_max_m",
+          fmt::format("must be > lidar.range_min_m ({})", o.range_min_m()), o.range_max_m());
+  r.NonNegative("noise_stddev_m", o.noise_stddev_m());
+}
+
+void ValidateScanMatcher(const proto::ScanMatcherOptions& o, const Rules& r) {
+  r.Positive("cell_size_m", o.cell_size_m());
+  r.Closed("num_levels", o.num_levels(), 1, 6);
+  r.AtLeast("coarse_iterations", o.coarse_iterations(), o.num_levels() > 1 ? 1 : 0);
+  r.AtLeast("fine_iterations", o.fine_iterations(), 1);
+  r.Positive("max_angle_step_rad", o.max_angle_step_rad());
+  r.Positive("max_translation_step_m", o.max_translation_step_m());
+  r.NonNegative("map_update_distance_m", o.map_update_distance_m());
+  r.NonNegative("map_update_angle_rad", o.map_update_angle_rad());
+  r.Open("p_free", o.p_free(), 0, 0.5);
+  r.Open("p_occupied", o.p_occupied(), 0.5, 1);
+  const double min_size = 16 * o.cell_size_m() * (1 << std::max(0, o.num_levels() - 1));
+  r.Check(o.map_size_m() >= min_size, "map_size_m",
+          fmt::format("must be >= 16 coarsest cells ({} m)", min_size), o.map_size_m());
+}
+
+void ValidateLocalisation(const proto::LocalisationOptions& o, const Rules& r) {
+  r.EnumSet("pose_source", o.pose_source());
+  r.EnumSet("covariance_model", o.covariance_model());
+  r.Positive("sigma_m", o.sigma_m());
+  r.NonNegative("odometry.distance_noise_fraction", o.odometry().distance_noise_fraction());
+  r.NonNegative("odometry.angle_noise_fraction", o.odometry().angle_noise_fraction());
+  ValidateScanMatcher(o.scan_matcher(), r.Sub("scan_matcher"));
+}
+
+void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
+  const proto::EnvOptions& o = c.env();
+  const Rules reward = r.Sub("reward");
+  reward.Negative("r_lost", o.reward().r_lost());
+  reward.Negative("r_collision", o.reward().r_collision());
+  reward.Positive("r_goal", o.reward().r_goal());
+  reward.NonNegative("distance_rate", o.reward().distance_rate());
+  reward.Check(o.reward().r_false_arrival() <= 0, "r_false_arrival", "must be <= 0",
+               o.reward().r_false_arrival());
+
+  const Rules actions = r.Sub("actions");
+  actions.Positive("linear_velocity", o.actions().linear_velocity());
+  actions.Check(o.actions().linear_velocity() <= c.robot().max_linear_velocity(),
+                "linear_velocity",
+                fmt::format("must be <= robot.max_linear_velocity ({})",
+                            c.robot().max_linear_velocity()),
+                o.actions().linear_velocity());
+  if (o.actions().angular_velocities().empty()) actions.Fail("angular_velocities", "must not be empty");
+  for (int i = 0; i < o.actions().angular_velocities_size(); ++i) {
+    const double w = o.actions().angular_velocities(i);
+    actions.Check(std::abs(w) <= c.robot().max_angular_velocity(),
+                  fmt::format("angular_velocities[{}]", i),
+                  fmt::format("magnitude must be <= robot.max_angular_velocity ({})",
+                              c.robot().max_angular_velocity()),
+                  w);
+  }
+
+  r.Sub("sampler").NonNegative("clearance_margin_m", o.sampler().clearance_margin_m());
+  r.Sub("sampler").NonNegative("min_start_goal_distance_m", o.sampler().min_start_goal_distance_m());
+  r.Positive("det_threshold", o.det_threshold());
+  r.Positive("goal_tolerance", o.goal_tolerance());
+  r.AtLeast("max_steps", o.max_steps(), 1);
+  r.AtLeast("action_repeat", o.action_repeat(), 1);
+}
+
+void ValidateNetwork(const proto::ExperimentConfig& c, const Rules& r) {
+  const proto::NetworkOptions& o = c.network();
+  const int observation = c.lidar().num_beams() + 2;
+  r.Check(o.input_size() == observation, "input_size",
+          fmt::format("must equal lidar.num_beams + 2 ({})", observation), o.input_size());
+  if (o.recurrent()) r.AtLeast("lstm_hidden_size", o.lstm_hidden_size(), 1);
+  for (int i = 0; i < o.dense_units_size(); ++i) {
+    r.AtLeast(fmt::format("dense_units[{}]", i), o.dense_units(i), 1);
+  }
+  const int actions = c.env().actions().angular_velocities_size();
+  r.Check(o.num_actions() == actions, "num_actions",
+          fmt::format("must equal the number of env.actions.angular_velocities ({})", actions),
+          o.num_actions());
+}
+
+void ValidateReplay(const proto::ReplayOptions& o, const Rules& r) {
+  r.AtLeast("capacity_sequences", o.capacity_sequences(), 1);
+  r.AtLeast("sequence_length", o.sequence_length(), 2);
+  r.AtLeast("burn_in", o.burn_in(), 0);
+  r.Check(o.burn_in() < o.sequence_length(), "burn_in",
+          fmt::format("must be < replay.sequence_length ({})", o.sequence_length()), o.burn_in());
+  r.Check(o.sequence_overlap() >= 0 && o.sequence_overlap() < o.sequence_length(),
+          "sequence_overlap",
+          fmt::format("must be in [0, replay.sequence_length) = [0, {})", o.sequence_length()),
+          o.sequence_overlap());
+  r.AtLeast("n_step", o.n_step(), 1);
+  r.Check(o.n_step() <= o.sequence_length() - o.burn_in(), "n_step",
+          fmt::format("must be <= sequence_length - burn_in ({})",
+                      o.sequence_length() - o.burn_in()),
+          o.n_step());
+  r.Closed("priority_exponent", o.priority_exponent(), 0, 1);
+  r.Closed("importance_exponent", o.importance_exponent(), 0, 1);
+  r.Closed("priority_eta", o.priority_eta(), 0, 1);
+  r.Closed("min_size_to_sample", o.min_size_to_sample(), 1, o.capacity_sequences());
+  r.Positive("samples_per_insert", o.samples_per_insert());
+  r.NonNegative("samples_per_insert_tolerance", o.samples_per_insert_tolerance());
+}
+
+void ValidateLearner(const proto::LearnerOptions& o, const Rules& r) {
+  r.Open("gamma", o.gamma(), 0, 1);
+  r.AtLeast("batch_size", o.batch_size(), 1);
+  r.Positive("learning_rate", o.learning_rate());
+  r.Positive("adam_epsilon", o.adam_epsilon());
+  r.Positive("max_grad_norm", o.max_grad_norm());
+  r.AtLeast("target_update_period", o.target_update_period(), 1);
+  r.NonNegative("value_rescaling_epsilon", o.value_rescaling_epsilon());
+  r.AtLeast("torch_threads", o.torch_threads(), 1);
+  r.AtLeast("publish_weights_every", o.publish_weights_every(), 1);
+  r.Positive("checkpoint_period_s", o.checkpoint_period_s());
+}
+
+void ValidateActor(const proto::ActorOptions& o, const Rules& r) {
+  r.AtLeast("num_envs", o.num_envs(), 1);
+  r.Closed("epsilon", o.epsilon(), 0, 1);
+  r.NonNegative("epsilon_alpha", o.epsilon_alpha());
+  r.Positive("weights_timeout_s", o.weights_timeout_s());
+  r.Positive("max_publish_rate_hz", o.max_publish_rate_hz());
+  r.AtLeast("max_backlog_sequences", o.max_backlog_sequences(), 1);
+}
+
+void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
+  // DDS maps domain ids above 232 to UDP ports outside the valid range.
+  r.Closed("domain_id", o.domain_id(), 0, 232);
+  r.EnumSet("kind", o.kind());
+  r.AtLeast("shm_segment_size_bytes", o.shm_segment_size_bytes(), 64 * 1024);
+  r.AtLeast("socket_buffer_bytes", o.socket_buffer_bytes(), 64 * 1024);
+  static const std::regex kHostPort(R"(^[A-Za-z0-9.\-]+:[0-9]{1,5}$)");
+  if (!o.discovery_server().empty() && !std::regex_match(o.discovery_server(), kHostPort)) {
+    r.Fail("discovery_server", "must be host:port, got '" + o.discovery_server() + "'");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> ValidateExperimentConfig(const proto::ExperimentConfig& config) {
+  std::vector<std::string> errors;
+  const Rules root(&errors, "");
+  static const std::regex kId(R"(^[A-Za-z0-9_\-]{1,64}$)");
+  if (!std::regex_match(config.experiment_id(), kId)) {
+    root.Fail("experiment_id",
+              "must be 1-64 letters, digits, '_' or '-', got '" + config.experiment_id() + "'");
+  }
+  ValidateSimulator(config.simulator(), root.Sub("simulator"));
+  ValidateRobot(config.robot(), root.Sub("robot"));
+  ValidateLidar(config.lidar(), root.Sub("lidar"));
+  ValidateLocalisation(config.localisation(), root.Sub("localisation"));
+  ValidateEnv(config, root.Sub("env"));
+  ValidateNetwork(config, root.Sub("network"));
+  ValidateReplay(config.replay(), root.Sub("replay"));
+  ValidateLearner(config.learner(), root.Sub("learner"));
+  ValidateActor(config.actor(), root.Sub("actor"));
+  ValidateTransport(config.transport(), root.Sub("transport"));
+  return errors;
+}
+
+}  // namespace lsnav::common

@@ -1,0 +1,104 @@
+#include "common/config/config_validator.h"
+
+#include <gtest/gtest.h>
+
+#include "common/config/experiment_config.h"
+
+namespace lsnav::common {
+namespace {
+
+proto::ExperimentConfig PaperConfig() {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_TRUE(LoadExperimentConfig(kDefaultConfigPath, {}, &config, &error)) << error;
+  return config;
+}
+
+// The single error a one-field change produces.
+std::string OnlyError(const proto::ExperimentConfig& config) {
+  const auto errors = ValidateExperimentConfig(config);
+  EXPECT_EQ(errors.size(), 1u);
+  return errors.empty() ? "" : errors.front();
+}
+
+TEST(ConfigValidator, PaperConfigIsValid) {
+  EXPECT_TRUE(ValidateExperimentConfig(PaperConfig()).empty());
+}
+
+TEST(ConfigValidator, RejectsPositiveRLost) {
+  auto config = PaperConfig();
+  config.mutable_env()->mutable_reward()->set_r_lost(5);
+  EXPECT_EQ(OnlyError(config), "env.reward.r_lost: must be < 0, got 5");
+}
+
+TEST(ConfigValidator, NetworkInputMustMatchBeams) {
+  auto config = PaperConfig();
+  config.mutable_lidar()->set_num_beams(90);
+  EXPECT_EQ(OnlyError(config), "network.input_size: must equal lidar.num_beams + 2 (92), got 74");
+}
+
+TEST(ConfigValidator, BeamsMustDivideSamples) {
+  auto config = PaperConfig();
+  config.mutable_lidar()->set_num_beams(70);
+  config.mutable_network()->set_input_size(72);
+  EXPECT_EQ(OnlyError(config), "lidar.num_beams: must divide lidar.num_samples (360), got 70");
+}
+
+TEST(ConfigValidator, ActionSetMustNotBeEmpty) {
+  auto config = PaperConfig();
+  config.mutable_env()->mutable_actions()->clear_angular_velocities();
+  const auto errors = ValidateExperimentConfig(config);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0], "env.actions.angular_velocities: must not be empty");
+  EXPECT_EQ(errors[1],
+            "network.num_actions: must equal the number of env.actions.angular_velocities (0), got 5");
+}
+
+TEST(ConfigValidator, ActionsWithinRobotLimits) {
+  auto config = PaperConfig();
+  config.mutable_env()->mutable_actions()->set_angular_velocities(4, 3.0);
+  EXPECT_EQ(OnlyError(config),
+            "env.actions.angular_velocities[4]: magnitude must be <= "
+            "robot.max_angular_velocity (2.84), got 3");
+  config = PaperConfig();
+  config.mutable_env()->mutable_actions()->set_linear_velocity(0.3);
+  EXPECT_EQ(OnlyError(config),
+            "env.actions.linear_velocity: must be <= robot.max_linear_velocity (0.22), got 0.3");
+}
+
+TEST(ConfigValidator, RangesAndEnums) {
+  auto config = PaperConfig();
+  config.mutable_learner()->set_gamma(1.0);
+  EXPECT_EQ(OnlyError(config), "learner.gamma: must be in (0, 1), got 1");
+
+  config = PaperConfig();
+  config.mutable_localisation()->set_pose_source(proto::POSE_SOURCE_UNSPECIFIED);
+  EXPECT_EQ(OnlyError(config), "localisation.pose_source: must be set");
+
+  config = PaperConfig();
+  config.mutable_replay()->set_burn_in(40);
+  const auto errors = ValidateExperimentConfig(config);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors[0], "replay.burn_in: must be < replay.sequence_length (40), got 40");
+
+  config = PaperConfig();
+  config.mutable_localisation()->mutable_scan_matcher()->set_p_occupied(0.4);
+  EXPECT_EQ(OnlyError(config), "localisation.scan_matcher.p_occupied: must be in (0.5, 1), got 0.4");
+
+  config = PaperConfig();
+  config.mutable_transport()->set_discovery_server("nohost");
+  EXPECT_EQ(OnlyError(config), "transport.discovery_server: must be host:port, got 'nohost'");
+}
+
+TEST(ConfigValidator, EmptyConfigReportsEveryComponent) {
+  const auto errors = ValidateExperimentConfig(proto::ExperimentConfig());
+  for (const char* component : {"experiment_id", "simulator.", "robot.", "lidar.", "localisation.",
+                                "env.", "network.", "replay.", "learner.", "actor.", "transport."}) {
+    bool found = false;
+    for (const auto& e : errors) found = found || e.rfind(component, 0) == 0;
+    EXPECT_TRUE(found) << component;
+  }
+}
+
+}  // namespace
+}  // namespace lsnav::common

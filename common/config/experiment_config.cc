@@ -1,0 +1,25 @@
+#include "common/config/experiment_config.h"
+
+#include "common/config/config_override.h"
+#include "common/config/config_validator.h"
+#include "common/config/data_path.h"
+#include "common/config/text_proto_file.h"
+
+namespace lsnav::common {
+
+bool LoadExperimentConfig(const std::string& path, const std::vector<std::string>& overrides,
+                          proto::ExperimentConfig* config, std::string* error) {
+  if (!ReadTextProtoFile(ResolveDataPath(path), config, error)) return false;
+  for (const std::string& assignment : overrides) {
+    if (!ApplyOverride(assignment, config, error)) return false;
+  }
+  const std::vector<std::string> problems = ValidateExperimentConfig(*config);
+  if (problems.empty()) return true;
+  error->clear();
+  for (const std::string& problem : problems) {
+    *error += (error->empty() ? "" : "\n") + problem;
+  }
+  return false;
+}
+
+}  // namespace lsnav::common

@@ -1,0 +1,57 @@
+#include "common/config/text_proto_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/message.h>
+#include <google/protobuf/text_format.h>
+
+namespace lsnav::common {
+namespace {
+
+// Keeps the first error with its position; protobuf reports 0-based lines and columns.
+class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
+ public:
+  explicit FirstErrorCollector(std::string origin) : origin_(std::move(origin)) {}
+
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    if (!error_.empty()) return;
+    error_ = origin_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) +
+             ": " + message;
+  }
+
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string origin_;
+  std::string error_;
+};
+
+}  // namespace
+
+bool MergeTextProto(const std::string& text, const std::string& origin,
+                    google::protobuf::Message* message, std::string* error) {
+  FirstErrorCollector collector(origin);
+  google::protobuf::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&collector);
+  if (parser.MergeFromString(text, message)) return true;
+  *error = collector.error().empty() ? origin + ": cannot parse" : collector.error();
+  return false;
+}
+
+bool ReadTextProtoFile(const std::string& path, google::protobuf::Message* message,
+                       std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open file";
+    return false;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  message->Clear();
+  return MergeTextProto(text.str(), path, message, error);
+}
+
+}  // namespace lsnav::common

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+namespace google::protobuf {
+class Message;
+}
+
+namespace lsnav::common {
+
+// Parses a protobuf text-format file into `message`. On failure returns false and sets
+// `error` to one line "FILE:LINE:COLUMN: what", naming an unknown field by its name.
+bool ReadTextProtoFile(const std::string& path, google::protobuf::Message* message,
+                       std::string* error);
+
+// Merges text held in memory into `message` (fields it does not name are kept);
+// `origin` names the text in the error.
+bool MergeTextProto(const std::string& text, const std::string& origin,
+                    google::protobuf::Message* message, std::string* error);
+
+}  // namespace lsnav::common

@@ -1,0 +1,17 @@
+# Runs the real executables: exit codes and messages users see.
+lsnav_add_test(cli_test SOURCES cli_test.cc LIBS lsnav_common)
+target_compile_definitions(cli_test PRIVATE
+  LSNAV_BIN="$<TARGET_FILE:lsnav>"
+  LSNAV_ACTOR_BIN="$<TARGET_FILE:lsnav-actor>"
+  LSNAV_LEARNER_BIN="$<TARGET_FILE:lsnav-learner>")
+add_dependencies(cli_test lsnav lsnav-actor lsnav-learner)
+
+# The install script is idempotent: after the build it finds everything installed.
+add_test(NAME install_deps_is_idempotent COMMAND ${PROJECT_SOURCE_DIR}/scripts/install-deps.sh)
+set_tests_properties(install_deps_is_idempotent PROPERTIES
+  PASS_REGULAR_EXPRESSION "already installed" FAIL_REGULAR_EXPRESSION "installing")
+
+# CI runs the README's test command, word for word.
+add_test(NAME ci_runs_readme_test_command
+  COMMAND sh -c "cmd=$(tail -n 1 .ci/run) && grep -qxF \"$cmd\" README.md"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

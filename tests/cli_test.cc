@@ -1,0 +1,137 @@
+// Runs lsnav, lsnav-actor and lsnav-learner as a user would and checks exit codes
+// and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct ProcessResult {
+  int exit_code;
+  std::string out;  // stdout and stderr together
+};
+
+ProcessResult Execute(const std::string& command) {
+  ProcessResult run{-1, ""};
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+int CountLines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// A copy of the paper config with `from` replaced by `to`, in a temporary file.
+std::string EditedPaperConfig(const std::string& from, const std::string& to,
+                              const std::string& name) {
+  std::ifstream in("configs/paper.textproto");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string content = text.str();
+  const auto at = content.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  content.replace(at, from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+const std::string kLsnav = LSNAV_BIN;
+
+TEST(Cli, PaperConfigChecks) {
+  const ProcessResult run = Execute(kLsnav + " config check configs/paper.textproto");
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+}
+
+TEST(Cli, PositiveRLostIsRejectedByName) {
+  const std::string path = EditedPaperConfig("r_lost: -100", "r_lost: 5", "lsnav_rlost.textproto");
+  const ProcessResult run = Execute(kLsnav + " config check " + path);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.out, "env.reward.r_lost: must be < 0, got 5\n");
+}
+
+TEST(Cli, SyntaxErrorGivesLineNumber) {
+  const std::string path =
+      EditedPaperConfig("goal_tolerance: 0.2", "goal_tolerance 0.2", "lsnav_syntax.textproto");
+  std::ifstream in(path);
+  int line = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++line;
+    if (l.find("goal_tolerance 0.2") != std::string::npos) break;
+  }
+  const ProcessResult run = Execute(kLsnav + " config check " + path);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(CountLines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find(path + ":" + std::to_string(line + 0) + ":"), std::string::npos)
+      << "expected line " << line << " in: " << run.out;
+}
+
+TEST(Cli, UnknownFieldIsNamed) {
+  const std::string path =
+      EditedPaperConfig("goal_tolerance: 0.2", "goal_tolerence: 0.2", "lsnav_unknown.textproto");
+  const ProcessResult run = Execute(kLsnav + " config check " + path);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.out.find("goal_tolerence"), std::string::npos) << run.out;
+  EXPECT_EQ(CountLines(run.out), 1) << run.out;
+}
+
+TEST(Cli, SetOverrideIsValidated) {
+  const ProcessResult run = Execute(kLsnav + " config check configs/paper.textproto --set env.reward.r_lost=5");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.out, "env.reward.r_lost: must be < 0, got 5\n");
+}
+
+TEST(Cli, SetOverrideOfUnknownFieldIsNamed) {
+  const ProcessResult run = Execute(kLsnav + " config check --set env.reward.r_los=5");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.out.find("env.reward.r_los: no such field"), std::string::npos) << run.out;
+}
+
+TEST(Cli, PrintShowsEffectiveConfig) {
+  const ProcessResult run = Execute(kLsnav + " config print --set seed=42 --set simulator.map=corridor");
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("seed: 42"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("map: \"corridor\""), std::string::npos) << run.out;
+}
+
+TEST(Cli, EveryExecutableAnswersHelp) {
+  for (const std::string& bin : {kLsnav, std::string(LSNAV_ACTOR_BIN), std::string(LSNAV_LEARNER_BIN)}) {
+    const ProcessResult run = Execute(bin + " --help");
+    EXPECT_EQ(run.exit_code, 0) << bin << ": " << run.out;
+    EXPECT_NE(run.out.find("--help"), std::string::npos) << run.out;
+  }
+  const ProcessResult run = Execute(kLsnav + " --help");
+  EXPECT_NE(run.out.find("config"), std::string::npos) << run.out;
+}
+
+TEST(Cli, UnknownFlagGivesOneLineAndFails) {
+  for (const std::string& bin : {kLsnav, std::string(LSNAV_ACTOR_BIN), std::string(LSNAV_LEARNER_BIN)}) {
+    const ProcessResult run = Execute(bin + " --no-such-flag");
+    EXPECT_NE(run.exit_code, 0) << bin;
+    EXPECT_EQ(CountLines(run.out), 1) << bin << ": " << run.out;
+  }
+}
+
+TEST(Cli, ActorAndLearnerValidateTheirConfig) {
+  for (const std::string& bin : {std::string(LSNAV_ACTOR_BIN), std::string(LSNAV_LEARNER_BIN)}) {
+    EXPECT_EQ(Execute(bin + " --config configs/paper.textproto").exit_code, 0) << bin;
+    const ProcessResult bad = Execute(bin + " --set learner.gamma=2");
+    EXPECT_NE(bad.exit_code, 0) << bin;
+    EXPECT_EQ(bad.out, "learner.gamma: must be in (0, 1), got 2\n") << bin;
+  }
+}
+
+}  // namespace
