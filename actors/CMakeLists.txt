@@ -1,2 +1,22 @@
+# Simulator: Box2D world, TurtleBot3, LDS-01 lidar, maps. Box2D stays inside world.cc.
+add_library(lsnav_sim STATIC
+  sim/clearance_grid.cc
+  sim/lidar.cc
+  sim/map_geometry.cc
+  sim/map_loader.cc
+  sim/pose_sampler.cc
+  sim/ray_caster.cc
+  sim/sim_benchmark.cc
+  sim/svg_renderer.cc
+  sim/trajectory_file.cc
+  sim/world.cc)
+target_link_libraries(lsnav_sim PUBLIC lsnav_common Eigen3::Eigen PRIVATE box2d::box2d)
+
+lsnav_add_test(sim_test
+  SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc
+          sim/pose_sampler_test.cc sim/ray_caster_test.cc sim/svg_renderer_test.cc
+          sim/trajectory_file_test.cc sim/world_test.cc
+  LIBS lsnav_sim)
+
 add_executable(lsnav-actor actor_main.cc)
 target_link_libraries(lsnav-actor PRIVATE lsnav_common)

@@ -1,2 +1,2 @@
-add_executable(lsnav lsnav_main.cc config_command.cc)
-target_link_libraries(lsnav PRIVATE lsnav_common)
+add_executable(lsnav lsnav_main.cc bench_command.cc config_command.cc render_command.cc)
+target_link_libraries(lsnav PRIVATE lsnav_common lsnav_sim)

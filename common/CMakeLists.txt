@@ -1,5 +1,6 @@
 add_library(lsnav_common STATIC
   cli/command_line.cc
+  cli/json_output.cc
   config/config_override.cc
   config/config_validator.cc
   config/data_path.cc

@@ -1,9 +1,14 @@
-# Runs the real executables: exit codes and messages users see.
-lsnav_add_test(cli_test SOURCES cli_test.cc LIBS lsnav_common)
-target_compile_definitions(cli_test PRIVATE
+# System tests: they run the real executables and check what users see.
+add_library(lsnav_test_process STATIC run_process.cc)
+target_include_directories(lsnav_test_process PUBLIC ${PROJECT_SOURCE_DIR})
+
+set(lsnav_bins
   LSNAV_BIN="$<TARGET_FILE:lsnav>"
   LSNAV_ACTOR_BIN="$<TARGET_FILE:lsnav-actor>"
   LSNAV_LEARNER_BIN="$<TARGET_FILE:lsnav-learner>")
+
+lsnav_add_test(cli_test SOURCES cli_test.cc render_test.cc LIBS lsnav_sim lsnav_test_process)
+target_compile_definitions(cli_test PRIVATE ${lsnav_bins})
 add_dependencies(cli_test lsnav lsnav-actor lsnav-learner)
 
 # The install script is idempotent: after the build it finds everything installed.

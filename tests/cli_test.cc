@@ -1,38 +1,20 @@
 // Runs lsnav, lsnav-actor and lsnav-learner as a user would and checks exit codes
 // and messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 
+#include "tests/run_process.h"
+
 namespace {
 
-struct ProcessResult {
-  int exit_code;
-  std::string out;  // stdout and stderr together
-};
-
-ProcessResult Execute(const std::string& command) {
-  ProcessResult run{-1, ""};
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-int CountLines(const std::string& text) {
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
+using lsnav::tests::CountLines;
+using lsnav::tests::Execute;
+using lsnav::tests::ProcessResult;
 
 // A copy of the paper config with `from` replaced by `to`, in a temporary file.
 std::string EditedPaperConfig(const std::string& from, const std::string& to,

@@ -1,0 +1,103 @@
+#include "actors/sim/clearance_grid.h"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace lsnav::actors::sim {
+namespace {
+
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+}  // namespace
+
+ClearanceGrid::ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size)
+    : cell_size_(cell_size) {
+  const auto& bounds = geometry.map().bounds();
+  origin_ = {bounds.min().x(), bounds.min().y()};
+  width_ = static_cast<int>(std::ceil((bounds.max().x() - bounds.min().x()) / cell_size));
+  height_ = static_cast<int>(std::ceil((bounds.max().y() - bounds.min().y()) / cell_size));
+  component_.assign(static_cast<size_t>(width_) * height_, -1);
+
+  std::vector<bool> free(component_.size());
+  for (int i = 0; i < width_ * height_; ++i) {
+    const Eigen::Vector2d c = Centre(i);
+    free[i] = geometry.InBounds(c) && !geometry.InsideSolid(c) &&
+              geometry.DistanceToNearestWall(c) > clearance;
+  }
+  int next = 0;
+  for (int seed = 0; seed < width_ * height_; ++seed) {
+    if (!free[seed] || component_[seed] >= 0) continue;
+    std::queue<int> open;
+    open.push(seed);
+    component_[seed] = next;
+    while (!open.empty()) {
+      const int i = open.front();
+      open.pop();
+      for (int n = 0; n < 8; ++n) {
+        const int x = i % width_ + kDx[n], y = i / width_ + kDy[n];
+        if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
+        const int j = y * width_ + x;
+        if (free[j] && component_[j] < 0) {
+          component_[j] = next;
+          open.push(j);
+        }
+      }
+    }
+    ++next;
+  }
+}
+
+int ClearanceGrid::Index(const Eigen::Vector2d& p) const {
+  const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_size_));
+  const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_size_));
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+  return y * width_ + x;
+}
+
+Eigen::Vector2d ClearanceGrid::Centre(int index) const {
+  return origin_ + cell_size_ * Eigen::Vector2d(index % width_ + 0.5, index / width_ + 0.5);
+}
+
+bool ClearanceGrid::Free(const Eigen::Vector2d& p) const { return Component(p) >= 0; }
+
+int ClearanceGrid::Component(const Eigen::Vector2d& p) const {
+  const int i = Index(p);
+  return i < 0 ? -1 : component_[i];
+}
+
+double ClearanceGrid::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int source = Index(from), target = Index(to);
+  if (source < 0 || target < 0 || component_[source] < 0 ||
+      component_[source] != component_[target]) {
+    return kInf;
+  }
+  std::vector<double> cost(component_.size(), kInf);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  cost[source] = 0;
+  open.push({0, source});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (i == target) break;
+    if (d > cost[i]) continue;
+    for (int n = 0; n < 8; ++n) {
+      const int x = i % width_ + kDx[n], y = i / width_ + kDy[n];
+      if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
+      const int j = y * width_ + x;
+      if (component_[j] < 0) continue;
+      const double step = (n < 4 ? 1.0 : M_SQRT2) * cell_size_;
+      if (d + step < cost[j]) {
+        cost[j] = d + step;
+        open.push({cost[j], j});
+      }
+    }
+  }
+  // The endpoints' offsets from their cell centres are below a cell; the grid path stands.
+  return cost[target];
+}
+
+}  // namespace lsnav::actors::sim

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "actors/sim/map_geometry.h"
+
+namespace lsnav::actors::sim {
+
+// The map's free space for a disc of radius `clearance`: a grid whose cells are free
+// when their centre is in bounds, outside every solid box and farther than `clearance`
+// from every wall. Cells are grouped into 8-connected components, so callers can tell
+// whether one point is reachable from another. Immutable after construction.
+class ClearanceGrid {
+ public:
+  /// metres
+  ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size);
+
+  bool Free(const Eigen::Vector2d& p) const;
+  // Component id of the cell holding `p`, or -1 if it is not free.
+  int Component(const Eigen::Vector2d& p) const;
+
+  // Length of the shortest 8-connected path through free cells between the cells
+  // holding `from` and `to` (metres; +infinity if unconnected or not free).
+  double ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+
+  // Centres of free cells for which `keep` holds.
+  template <typename Predicate>
+  std::vector<Eigen::Vector2d> FreeCells(Predicate keep) const {
+    std::vector<Eigen::Vector2d> cells;
+    for (int i = 0; i < width_ * height_; ++i) {
+      if (component_[i] < 0) continue;
+      const Eigen::Vector2d c = Centre(i);
+      if (keep(c)) cells.push_back(c);
+    }
+    return cells;
+  }
+
+  double cell_size() const { return cell_size_; }
+
+ private:
+  int Index(const Eigen::Vector2d& p) const;  // -1 outside the grid
+  Eigen::Vector2d Centre(int index) const;
+
+  Eigen::Vector2d origin_;
+  double cell_size_;
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<int32_t> component_;  // -1 where not free
+};
+
+}  // namespace lsnav::actors::sim

@@ -1,0 +1,41 @@
+#include "actors/sim/clearance_grid.h"
+
+#include <gtest/gtest.h>
+
+#include "actors/sim/sim_test_maps.h"
+
+namespace lsnav::actors::sim {
+namespace {
+
+TEST(ClearanceGrid, FreeSpaceKeepsClearanceFromWalls) {
+  const MapGeometry geometry(BoxRoom(4, 4));
+  const ClearanceGrid grid(geometry, 0.3, 0.05);
+  EXPECT_TRUE(grid.Free({2, 2}));
+  EXPECT_FALSE(grid.Free({0.2, 2}));
+  EXPECT_TRUE(grid.Free({-0.7, 2}));  // outside the room but inside the bounds: another component
+  EXPECT_NE(grid.Component({-0.7, 2}), grid.Component({2, 2}));
+  EXPECT_EQ(grid.Component({0.5, 0.5}), grid.Component({3.5, 3.5}));
+}
+
+TEST(ClearanceGrid, ShortestPathGoesAroundAWall) {
+  proto::Map map = BoxRoom(6, 4);
+  // A wall across the room from y = 0 to y = 3 at x = 3, leaving a gap at the top.
+  auto* wall = map.add_walls()->mutable_segment();
+  wall->mutable_a()->set_x(3);
+  wall->mutable_b()->set_x(3);
+  wall->mutable_b()->set_y(3);
+  const MapGeometry geometry(map);
+  const ClearanceGrid grid(geometry, 0.2, 0.05);
+  // Straight across the open room: 8-connected paths are within ~8% of Euclidean.
+  const double open = grid.ShortestPath({1, 3.6}, {5, 3.6});
+  EXPECT_NEAR(open, 4.0, 0.1);
+  // Around the wall's top end (3, 3) with 0.2 m clearance: at least the two tangent legs.
+  const double around = grid.ShortestPath({1, 1}, {5, 1});
+  const double lower_bound = 2 * std::hypot(2.0, 2.2);
+  EXPECT_GT(around, lower_bound - 0.05);
+  EXPECT_LT(around, lower_bound * 1.1);
+  EXPECT_TRUE(std::isinf(grid.ShortestPath({1, 1}, {-0.5, -0.5})));
+}
+
+}  // namespace
+}  // namespace lsnav::actors::sim

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include "lsnav/proto/map.pb.h"
+
+namespace lsnav::actors::sim {
+
+// Loads a map by name ("corridor" -> configs/maps/corridor.textproto) or by path, and
+// validates it. On failure returns false with one line naming the file and the element:
+// "configs/maps/x.textproto: walls[3] 'pillar': degenerate segment at (1, 2)".
+bool LoadMap(const std::string& name_or_path, double robot_radius_m, proto::Map* map,
+             std::string* error);
+
+// Checks a map's elements: non-degenerate walls and bounds, regions and scenarios inside
+// the bounds, named and typed regions, scenario poses clear of walls by the robot
+// radius. Returns "" if valid, otherwise the first problem without the file name.
+std::string ValidateMap(const proto::Map& map, double robot_radius_m);
+
+// The file a map name or path refers to.
+std::string MapPath(const std::string& name_or_path);
+
+}  // namespace lsnav::actors::sim

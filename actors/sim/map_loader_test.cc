@@ -1,0 +1,157 @@
+#include "actors/sim/map_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "actors/sim/map_geometry.h"
+#include "actors/sim/ray_caster.h"
+#include "actors/sim/sim_test_maps.h"
+
+namespace lsnav::actors::sim {
+namespace {
+
+constexpr double kRadius = 0.105;
+
+// Writes `text` to a temporary map file and loads it; returns the error ("" on success).
+std::string LoadError(const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / "lsnav_bad_map.textproto";
+  std::ofstream(path) << text;
+  proto::Map map;
+  std::string error;
+  return LoadMap(path.string(), kRadius, &map, &error) ? "" : error;
+}
+
+const std::string kHeader =
+    "name: \"t\"\nbounds { min { x: 0 y: 0 } max { x: 10 y: 10 } }\n"
+    "walls { polyline { points { x: 1 y: 1 } points { x: 9 y: 1 } points { x: 9 y: 9 } "
+    "points { x: 1 y: 9 } closed: true } }\n";
+
+TEST(MapLoader, AllShippedMapsLoad) {
+  for (const std::string& name : ShippedMapNames()) {
+    proto::Map map;
+    std::string error;
+    EXPECT_TRUE(LoadMap(name, kRadius, &map, &error)) << error;
+    EXPECT_EQ(map.name(), name);
+  }
+}
+
+TEST(MapLoader, ValidHeaderLoads) { EXPECT_EQ(LoadError(kHeader), ""); }
+
+TEST(MapLoader, DegenerateSegment) {
+  EXPECT_NE(LoadError(kHeader + "walls { name: \"w\" segment { a { x: 2 y: 2 } b { x: 2 y: 2 } } }")
+                .find("lsnav_bad_map.textproto: walls[1] 'w': degenerate segment, both ends at (2, 2)"),
+            std::string::npos);
+}
+
+TEST(MapLoader, DegeneratePolylineEdge) {
+  EXPECT_NE(LoadError(kHeader + "walls { polyline { points { x: 2 y: 2 } points { x: 2 y: 2 } } }")
+                .find("walls[1]: degenerate polyline edge 0 at (2, 2)"),
+            std::string::npos);
+}
+
+TEST(MapLoader, DegenerateRectangle) {
+  EXPECT_NE(LoadError(kHeader + "walls { rectangle { min { x: 3 y: 3 } max { x: 2 y: 4 } } }")
+                .find("walls[1]: degenerate rectangle"),
+            std::string::npos);
+}
+
+TEST(MapLoader, WallWithoutShape) {
+  EXPECT_NE(LoadError(kHeader + "walls { name: \"empty\" }").find("walls[1] 'empty': has no segment"),
+            std::string::npos);
+}
+
+TEST(MapLoader, WallOutsideBounds) {
+  EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y: 2 } b { x: 12 y: 2 } } }")
+                .find("walls[1]: point (12, 2) outside bounds"),
+            std::string::npos);
+}
+
+TEST(MapLoader, RegionOutsideBounds) {
+  EXPECT_NE(LoadError(kHeader + "regions { name: \"r\" kind: UNSAFE rectangle { min { x: 5 y: 5 } "
+                                "max { x: 11 y: 6 } } }")
+                .find("regions[0] 'r': outside bounds"),
+            std::string::npos);
+}
+
+TEST(MapLoader, RegionWithoutKind) {
+  EXPECT_NE(LoadError(kHeader + "regions { name: \"r\" rectangle { min { x: 5 y: 5 } "
+                                "max { x: 6 y: 6 } } }")
+                .find("regions[0] 'r': kind must be set"),
+            std::string::npos);
+}
+
+TEST(MapLoader, ScenarioStartInsideWall) {
+  EXPECT_NE(LoadError(kHeader + "scenarios { name: \"s\" start { x: 1.05 y: 5 } goal { x: 5 y: 5 } }")
+                .find("scenarios[0] 's': start (1.05, 5) is inside a wall"),
+            std::string::npos);
+  EXPECT_NE(LoadError(kHeader + "walls { rectangle { min { x: 4 y: 4 } max { x: 6 y: 6 } } }\n"
+                                "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 5 y: 5 } }")
+                .find("scenarios[0] 's': goal (5, 5) is inside a wall"),
+            std::string::npos);
+}
+
+TEST(MapLoader, ScenarioOutsideBounds) {
+  EXPECT_NE(LoadError(kHeader + "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 50 y: 5 } }")
+                .find("scenarios[0] 's': goal outside bounds"),
+            std::string::npos);
+}
+
+TEST(MapLoader, DuplicateScenarioName) {
+  const std::string s = "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 5 y: 5 } }\n";
+  EXPECT_NE(LoadError(kHeader + s + s).find("scenarios[1] 's': duplicate name"), std::string::npos);
+}
+
+TEST(MapLoader, SyntaxErrorNamesLine) {
+  EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y 2 } } }").find("lsnav_bad_map.textproto:4:"),
+            std::string::npos);
+}
+
+TEST(MapLoader, UnknownMapNameNamesTheFile) {
+  proto::Map map;
+  std::string error;
+  EXPECT_FALSE(LoadMap("no_such_map", kRadius, &map, &error));
+  EXPECT_NE(error.find("configs/maps/no_such_map.textproto: cannot open file"), std::string::npos);
+}
+
+// The localisation work relies on this: from the middle of each smooth corridor, every
+// noise-free beam either returns nothing or hits one of the two side walls away from
+// their ends, so the scan carries no information along the corridor's axis.
+TEST(MapGeometry, CorridorMiddleSeesOnlySideWalls) {
+  for (const std::string name : {"corridor", "room_corridor"}) {
+    proto::Map map;
+    std::string error;
+    ASSERT_TRUE(LoadMap(name, kRadius, &map, &error)) << error;
+    const MapGeometry geometry(map);
+    const RayCaster caster(geometry, 360);
+    for (const proto::Region& region : map.regions()) {
+      if (region.kind() != proto::UNSAFE) continue;
+      const auto& r = region.rectangle();
+      const bool along_x = r.max().x() - r.min().x() > r.max().y() - r.min().y();
+      const Eigen::Vector2d axis = along_x ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+      const double length = along_x ? r.max().x() - r.min().x() : r.max().y() - r.min().y();
+      EXPECT_GT(length, 7.0) << name << ": twice the LDS-01's 3.5 m range";
+      const common::Pose2 middle{(r.min().x() + r.max().x()) / 2, (r.min().y() + r.max().y()) / 2, 0.3};
+      std::vector<float> ranges(360);
+      std::vector<int> ids(360);
+      caster.Cast(middle, 3.5, ranges.data(), ids.data());
+      int hits = 0;
+      for (int k = 0; k < 360; ++k) {
+        if (ids[k] < 0) continue;
+        ++hits;
+        const WallSegment& s = geometry.segments()[ids[k]];
+        const Eigen::Vector2d direction = (s.b - s.a).normalized();
+        EXPECT_GT(std::abs(direction.dot(axis)), 0.9999) << name << " ray " << k << " hits a cross wall";
+        const double angle = middle.theta + k * 2 * M_PI / 360;
+        const Eigen::Vector2d hit = middle.position() + ranges[k] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        EXPECT_GT(std::min((hit - s.a).norm(), (hit - s.b).norm()), 0.3)
+            << name << " ray " << k << " hits near a wall end";
+      }
+      EXPECT_GT(hits, 300) << name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lsnav::actors::sim

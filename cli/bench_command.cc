@@ -1,0 +1,59 @@
+#include "cli/bench_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "actors/sim/sim_benchmark.h"
+#include "common/cli/command_line.h"
+#include "common/cli/json_output.h"
+
+namespace lsnav::cli {
+namespace {
+
+struct SimFlags {
+  common::ConfigFlags config;
+  bool json = false;
+  int iterations = 20000;
+};
+
+int RunSim(const SimFlags& flags) {
+  proto::ExperimentConfig config;
+  std::string error;
+  proto::SimBenchmark result;
+  if (!flags.config.Load(&config, &error) ||
+      !actors::sim::RunSimBenchmark(config, flags.iterations, &result, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  if (flags.json) {
+    std::printf("%s\n", common::ToJson(result).c_str());
+    return 0;
+  }
+  std::printf("map %s, %d walls, %d control periods, medians on one core\n", result.map().c_str(),
+              result.num_walls(), result.iterations());
+  std::printf("  physics, one control period     %8.2f us\n", result.physics_step_us());
+  std::printf("  raw %d-sample scan (ours)      %8.2f us\n", result.num_samples(), result.scan_us());
+  std::printf("  same scan, b2World::RayCast     %8.2f us  (%.1fx ours)\n", result.box2d_scan_us(),
+              result.box2d_over_own_scan_ratio());
+  std::printf("  control period + scan           %8.2f us  (%.0f steps/s)\n",
+              result.step_and_scan_us(), result.steps_per_s());
+  return 0;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App* app, int* exit_code) {
+  CLI::App* bench = app->add_subcommand("bench", "benchmarks (one JSON object with --json)");
+  bench->require_subcommand(1);
+
+  auto sim = std::make_shared<SimFlags>();
+  CLI::App* sim_cmd = bench->add_subcommand("sim", "physics and lidar: one control period + one raw scan");
+  sim->config.AddTo(sim_cmd);
+  sim_cmd->add_flag("--json", sim->json, "print one JSON object");
+  sim_cmd->add_option("--iterations", sim->iterations, "control periods timed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sim_cmd->callback([sim, exit_code] { *exit_code = RunSim(*sim); });
+}
+
+}  // namespace lsnav::cli

@@ -1,0 +1,10 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace lsnav::cli {
+
+// `lsnav bench sim`: benchmarks that print one JSON object with --json, a table otherwise.
+void AddBenchCommand(CLI::App* app, int* exit_code);
+
+}  // namespace lsnav::cli
