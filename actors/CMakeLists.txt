@@ -1,6 +1,7 @@
 # Simulator: Box2D world, TurtleBot3, LDS-01 lidar, maps. Box2D stays inside world.cc.
 add_library(lsnav_sim STATIC
   sim/clearance_grid.cc
+  sim/corridor.cc
   sim/lidar.cc
   sim/map_geometry.cc
   sim/map_loader.cc
@@ -11,6 +12,21 @@ add_library(lsnav_sim STATIC
   sim/trajectory_file.cc
   sim/world.cc)
 target_link_libraries(lsnav_sim PUBLIC lsnav_common Eigen3::Eigen PRIVATE box2d::box2d)
+
+# Localisation: occupancy grid, Hector-style scan matcher, eq. 7 covariance, demo tools.
+add_library(lsnav_slam STATIC
+  slam/loc_demo.cc
+  slam/localiser.cc
+  slam/occupancy_grid.cc
+  slam/point_to_line.cc
+  slam/pose_covariance.cc
+  slam/scan_matcher.cc
+  slam/waypoint_driver.cc)
+target_link_libraries(lsnav_slam PUBLIC lsnav_sim lsnav_common Eigen3::Eigen)
+
+lsnav_add_test(slam_test
+  SOURCES slam/scan_matcher_test.cc
+  LIBS lsnav_slam)
 
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc

@@ -5,6 +5,7 @@
 
 #include "cli/bench_command.h"
 #include "cli/config_command.h"
+#include "cli/locdemo_command.h"
 #include "cli/render_command.h"
 #include "common/cli/command_line.h"
 #include "common/logging/process_logger.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   lsnav::cli::AddConfigCommand(&app, &exit_code);
   lsnav::cli::AddRenderCommand(&app, &exit_code);
+  lsnav::cli::AddLocDemoCommand(&app, &exit_code);
   lsnav::cli::AddBenchCommand(&app, &exit_code);
 
   const int parse_code = lsnav::common::ParseCommandLine(&app, argc, argv);

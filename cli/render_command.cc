@@ -1,12 +1,12 @@
 #include "cli/render_command.h"
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 #include "actors/sim/map_loader.h"
 #include "actors/sim/svg_renderer.h"
 #include "actors/sim/trajectory_file.h"
+#include "cli/output_file.h"
 #include "common/cli/command_line.h"
 
 namespace lsnav::cli {
@@ -34,15 +34,8 @@ int Render(const RenderFlags& flags) {
   }
   actors::sim::SvgStyle style;
   style.goal_tolerance = config.env().goal_tolerance();
-  const std::string svg = actors::sim::RenderSvg(map, trajectories, style);
-  // Write to a temporary file and rename, so a failed write never leaves half an SVG.
-  const std::string temporary = flags.out + ".tmp";
-  std::ofstream out(temporary, std::ios::binary);
-  out << svg;
-  out.close();
-  if (!out || std::rename(temporary.c_str(), flags.out.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    std::fprintf(stderr, "%s: cannot write file\n", flags.out.c_str());
+  if (!WriteFileAtomically(flags.out, actors::sim::RenderSvg(map, trajectories, style), &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
   return 0;

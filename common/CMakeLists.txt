@@ -6,7 +6,8 @@ add_library(lsnav_common STATIC
   config/data_path.cc
   config/experiment_config.cc
   config/text_proto_file.cc
-  logging/process_logger.cc)
+  logging/process_logger.cc
+  plot/line_chart.cc)
 target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lsnav_common PRIVATE LSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI11)

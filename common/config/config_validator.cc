@@ -83,6 +83,8 @@ void ValidateScanMatcher(const proto::ScanMatcherOptions& o, const Rules& r) {
   r.NonNegative("map_update_angle_rad", o.map_update_angle_rad());
   r.Open("p_free", o.p_free(), 0, 0.5);
   r.Open("p_occupied", o.p_occupied(), 0.5, 1);
+  r.Closed("rotation_search_rad", o.rotation_search_rad(), 0, M_PI);
+  if (o.rotation_search_rad() > 0) r.Positive("rotation_search_step_rad", o.rotation_search_step_rad());
   const double min_size = 16 * o.cell_size_m() * (1 << std::max(0, o.num_levels() - 1));
   r.Check(o.map_size_m() >= min_size, "map_size_m",
           fmt::format("must be >= 16 coarsest cells ({} m)", min_size), o.map_size_m());

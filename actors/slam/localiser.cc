@@ -1,0 +1,81 @@
+#include "actors/slam/localiser.h"
+
+#include <cmath>
+
+#include "actors/slam/point_to_line.h"
+
+namespace lsnav::actors::slam {
+
+Localiser::Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar,
+                     uint64_t seed)
+    : options_(options), lidar_(lidar), matcher_(options.scan_matcher()), rng_(seed) {
+  for (int k = 0; k < lidar.num_samples(); ++k) {
+    const double angle = k * 2 * M_PI / lidar.num_samples();
+    unit_.emplace_back(std::cos(angle), std::sin(angle));
+  }
+}
+
+void Localiser::ExtractPoints(const std::vector<float>& scan) {
+  scan_points_.clear();
+  points_.clear();
+  // Readings at the limits carry no position: no return, or closer than the sensor sees.
+  const double lo = lidar_.range_min_m(), hi = lidar_.range_max_m();
+  for (int k = 0; k < static_cast<int>(scan.size()); ++k) {
+    if (scan[k] <= lo || scan[k] >= hi) continue;
+    scan_points_.push_back({scan[k] * unit_[k], k});
+    points_.push_back(scan_points_.back().point);
+  }
+}
+
+LocalisationEstimate Localiser::Reset(const common::Pose2& spawn, const std::vector<float>& scan) {
+  ExtractPoints(scan);
+  matcher_.Reset(spawn, points_);
+  estimate_ = spawn;
+  last_true_pose_ = spawn;
+  map_updated_ = true;
+  return Estimate(matcher_.Match(points_, spawn), spawn);
+}
+
+common::Pose2 Localiser::Guess(const common::Pose2& true_pose) {
+  if (!options_.odometry_prior()) return estimate_;
+  // Wheel odometry: the true motion since the last scan, in the robot frame, with noise
+  // proportional to it, composed onto the last estimate.
+  const double c = std::cos(last_true_pose_.theta), s = std::sin(last_true_pose_.theta);
+  const Eigen::Vector2d world_delta = true_pose.position() - last_true_pose_.position();
+  Eigen::Vector2d body_delta(c * world_delta.x() + s * world_delta.y(),
+                             -s * world_delta.x() + c * world_delta.y());
+  double turn = common::NormalizeAngle(true_pose.theta - last_true_pose_.theta);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  body_delta *= 1 + options_.odometry().distance_noise_fraction() * unit(rng_);
+  turn *= 1 + options_.odometry().angle_noise_fraction() * unit(rng_);
+  const double ce = std::cos(estimate_.theta), se = std::sin(estimate_.theta);
+  return {estimate_.x + ce * body_delta.x() - se * body_delta.y(),
+          estimate_.y + se * body_delta.x() + ce * body_delta.y(),
+          common::NormalizeAngle(estimate_.theta + turn)};
+}
+
+LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const common::Pose2& true_pose) {
+  ExtractPoints(scan);
+  const MatchResult match = matcher_.Match(points_, Guess(true_pose));
+  estimate_ = match.pose;
+  last_true_pose_ = true_pose;
+  map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);
+  return Estimate(match, true_pose);
+}
+
+LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
+  const std::vector<Eigen::Vector2d> normals = EstimateNormals(scan_points_, lidar_.num_samples());
+  const Eigen::Matrix3d point_to_line = PointToLineHessian(scan_points_, normals, match.pose);
+  const PoseCovariance map_gradient = CovarianceFromHessian(match.map_gradient_hessian, options_.sigma_m());
+  const PoseCovariance line = CovarianceFromHessian(point_to_line, options_.sigma_m());
+
+  LocalisationEstimate estimate;
+  estimate.pose = options_.pose_source() == proto::GROUND_TRUTH ? true_pose : match.pose;
+  estimate.covariance = options_.covariance_model() == proto::MAP_GRADIENT ? map_gradient : line;
+  estimate.log10_det_map_gradient = map_gradient.log10_det;
+  estimate.log10_det_point_to_line = line.log10_det;
+  estimate.num_points = static_cast<int>(points_.size());
+  return estimate;
+}
+
+}  // namespace lsnav::actors::slam

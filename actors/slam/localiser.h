@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "actors/slam/point_to_line.h"
+#include "actors/slam/pose_covariance.h"
+#include "actors/slam/scan_matcher.h"
+#include "common/math/pose2.h"
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::actors::slam {
+
+struct LocalisationEstimate {
+  common::Pose2 pose;             // what the agent is told
+  PoseCovariance covariance;      // of the configured covariance_model
+  double log10_det_map_gradient;  // both models, always, for analysis
+  double log10_det_point_to_line;
+  int num_points;                 // returns the matcher used
+};
+
+// The robot's only pose estimate: the scan matcher run on every raw scan, plus eq. 7's
+// covariance. With pose_source GROUND_TRUTH the matcher still runs (so det C is still
+// recorded) but the true pose is reported. Not thread-safe; one per environment.
+class Localiser {
+ public:
+  Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar, uint64_t seed);
+
+  // A new episode: a fresh map at the spawn pose (the robot knows where it starts).
+  LocalisationEstimate Reset(const common::Pose2& spawn, const std::vector<float>& scan);
+
+  // The next raw scan. `true_pose` is read only to simulate wheel odometry (odometry_prior)
+  // and by the GROUND_TRUTH source; the matcher never sees it.
+  LocalisationEstimate Update(const std::vector<float>& scan, const common::Pose2& true_pose);
+
+  const ScanMatcher& matcher() const { return matcher_; }
+  // Whether the last Update() integrated its scan into the map.
+  bool map_updated() const { return map_updated_; }
+
+ private:
+  void ExtractPoints(const std::vector<float>& scan);
+  LocalisationEstimate Estimate(const MatchResult& match, const common::Pose2& true_pose);
+  common::Pose2 Guess(const common::Pose2& true_pose);
+
+  const proto::LocalisationOptions options_;
+  const proto::LidarOptions lidar_;
+  ScanMatcher matcher_;
+  std::mt19937_64 rng_;
+  common::Pose2 estimate_;
+  common::Pose2 last_true_pose_;
+  bool map_updated_ = false;
+  std::vector<ScanPoint> scan_points_;
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<Eigen::Vector2d> unit_;  // beam directions in the robot frame
+};
+
+}  // namespace lsnav::actors::slam

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "common/math/pose2.h"
+
+namespace lsnav::actors::slam {
+
+// One lidar return in the robot frame, with the index of the beam that saw it.
+struct ScanPoint {
+  Eigen::Vector2d point;  // metres
+  int beam;
+};
+
+// Surface normals at scan points, from their neighbours in the same scan (not from the
+// map, so the result does not depend on the map's cell size or update rule): a line is
+// fitted to the points of the beams within +-10 of each point that lie within 0.3 m of
+// it. Points whose neighbourhood is too sparse or not line-like (corners, clutter) get no
+// normal (zero vector) and add no information.
+std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, int num_beams);
+
+// Gauss-Newton Hessian H = sum J^T J of the point-to-line error
+// e_i = n_i^T (R p_i + t - q_i) at `pose`, in world units (m, m, rad). H does not depend on
+// the correspondences q_i, only on the points and their normals, so it needs no map.
+// Between two parallel walls every normal is perpendicular to the corridor, and H loses
+// its along-axis information.
+Eigen::Matrix3d PointToLineHessian(const std::vector<ScanPoint>& points,
+                                   const std::vector<Eigen::Vector2d>& normals,
+                                   const common::Pose2& pose);
+
+}  // namespace lsnav::actors::slam
