@@ -16,16 +16,20 @@ target_link_libraries(lsnav_sim PUBLIC lsnav_common Eigen3::Eigen PRIVATE box2d:
 # Localisation: occupancy grid, Hector-style scan matcher, eq. 7 covariance, demo tools.
 add_library(lsnav_slam STATIC
   slam/loc_demo.cc
+  slam/localisation_drive.cc
   slam/localiser.cc
   slam/occupancy_grid.cc
   slam/point_to_line.cc
   slam/pose_covariance.cc
   slam/scan_matcher.cc
+  slam/scanmatch_benchmark.cc
+  slam/threshold_calibration.cc
   slam/waypoint_driver.cc)
 target_link_libraries(lsnav_slam PUBLIC lsnav_sim lsnav_common Eigen3::Eigen)
 
 lsnav_add_test(slam_test
-  SOURCES slam/scan_matcher_test.cc
+  SOURCES slam/occupancy_grid_test.cc slam/point_to_line_test.cc slam/pose_covariance_test.cc
+          slam/scan_matcher_test.cc
   LIBS lsnav_slam)
 
 lsnav_add_test(sim_test

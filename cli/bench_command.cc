@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "actors/sim/sim_benchmark.h"
+#include "actors/slam/scanmatch_benchmark.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 
@@ -40,6 +41,35 @@ int RunSim(const SimFlags& flags) {
   return 0;
 }
 
+struct ScanMatchFlags {
+  common::ConfigFlags config;
+  bool json = false;
+  int scans = 5000;
+};
+
+int RunScanMatch(const ScanMatchFlags& flags) {
+  proto::ExperimentConfig config;
+  std::string error;
+  proto::ScanMatchBenchmark result;
+  if (!flags.config.Load(&config, &error) ||
+      !actors::slam::RunScanMatchBenchmark(config, flags.scans, &result, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  if (flags.json) {
+    std::printf("%s\n", common::ToJson(result).c_str());
+    return 0;
+  }
+  std::printf("map %s, %d raw scans (%d map updates), one core\n", result.map().c_str(), result.scans(),
+              result.map_updates());
+  std::printf("  match, median                 %8.1f us\n", result.match_us());
+  std::printf("  covariance, median            %8.1f us\n", result.covariance_us());
+  std::printf("  map update, median of updates %8.1f us\n", result.update_us());
+  std::printf("  amortised per scan            %8.1f us\n", result.amortised_us());
+  std::printf("  worst scan                    %8.1f us\n", result.worst_us());
+  return 0;
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App* app, int* exit_code) {
@@ -54,6 +84,15 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sim_cmd->callback([sim, exit_code] { *exit_code = RunSim(*sim); });
+
+  auto scanmatch = std::make_shared<ScanMatchFlags>();
+  CLI::App* scanmatch_cmd = bench->add_subcommand("scanmatch", "localisation per raw scan: match, update, covariance");
+  scanmatch->config.AddTo(scanmatch_cmd);
+  scanmatch_cmd->add_flag("--json", scanmatch->json, "print one JSON object");
+  scanmatch_cmd->add_option("--scans", scanmatch->scans, "scans timed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  scanmatch_cmd->callback([scanmatch, exit_code] { *exit_code = RunScanMatch(*scanmatch); });
 }
 
 }  // namespace lsnav::cli

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/bench_command.h"
+#include "cli/calibrate_command.h"
 #include "cli/config_command.h"
 #include "cli/locdemo_command.h"
 #include "cli/render_command.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   lsnav::cli::AddConfigCommand(&app, &exit_code);
   lsnav::cli::AddRenderCommand(&app, &exit_code);
   lsnav::cli::AddLocDemoCommand(&app, &exit_code);
+  lsnav::cli::AddCalibrateCommand(&app, &exit_code);
   lsnav::cli::AddBenchCommand(&app, &exit_code);
 
   const int parse_code = lsnav::common::ParseCommandLine(&app, argc, argv);

@@ -1,5 +1,6 @@
 #include "actors/sim/clearance_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -67,14 +68,13 @@ int ClearanceGrid::Component(const Eigen::Vector2d& p) const {
   return i < 0 ? -1 : component_[i];
 }
 
-double ClearanceGrid::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
+double ClearanceGrid::Search(int source, int target, std::vector<int>* parent) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const int source = Index(from), target = Index(to);
-  if (source < 0 || target < 0 || component_[source] < 0 ||
-      component_[source] != component_[target]) {
+  if (source < 0 || target < 0 || component_[source] < 0 || component_[source] != component_[target]) {
     return kInf;
   }
   std::vector<double> cost(component_.size(), kInf);
+  if (parent != nullptr) parent->assign(component_.size(), -1);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   cost[source] = 0;
@@ -92,12 +92,28 @@ double ClearanceGrid::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vec
       const double step = (n < 4 ? 1.0 : M_SQRT2) * cell_size_;
       if (d + step < cost[j]) {
         cost[j] = d + step;
+        if (parent != nullptr) (*parent)[j] = i;
         open.push({cost[j], j});
       }
     }
   }
   // The endpoints' offsets from their cell centres are below a cell; the grid path stands.
   return cost[target];
+}
+
+double ClearanceGrid::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
+  return Search(Index(from), Index(to), nullptr);
+}
+
+std::vector<Eigen::Vector2d> ClearanceGrid::ShortestPathCells(const Eigen::Vector2d& from,
+                                                              const Eigen::Vector2d& to) const {
+  std::vector<int> parent;
+  const int source = Index(from), target = Index(to);
+  if (!std::isfinite(Search(source, target, &parent))) return {};
+  std::vector<Eigen::Vector2d> cells;
+  for (int i = target; i >= 0; i = i == source ? -1 : parent[i]) cells.push_back(Centre(i));
+  std::reverse(cells.begin(), cells.end());
+  return cells;
 }
 
 }  // namespace lsnav::actors::sim

@@ -25,6 +25,8 @@ class ClearanceGrid {
   // Length of the shortest 8-connected path through free cells between the cells
   // holding `from` and `to` (metres; +infinity if unconnected or not free).
   double ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+  // The cell centres along that path, from `from`'s cell to `to`'s; empty if unconnected.
+  std::vector<Eigen::Vector2d> ShortestPathCells(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
 
   // Centres of free cells for which `keep` holds.
   template <typename Predicate>
@@ -43,6 +45,8 @@ class ClearanceGrid {
  private:
   int Index(const Eigen::Vector2d& p) const;  // -1 outside the grid
   Eigen::Vector2d Centre(int index) const;
+  // Dijkstra over free cells; fills `parent` (if given) for path recovery.
+  double Search(int source, int target, std::vector<int>* parent) const;
 
   Eigen::Vector2d origin_;
   double cell_size_;

@@ -1,5 +1,6 @@
 #include "actors/slam/localiser.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "actors/slam/point_to_line.h"
@@ -55,16 +56,26 @@ common::Pose2 Localiser::Guess(const common::Pose2& true_pose) {
 }
 
 LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const common::Pose2& true_pose) {
+  using Clock = std::chrono::steady_clock;
+  auto micros = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::micro>(b - a).count();
+  };
+  const auto t0 = Clock::now();
   ExtractPoints(scan);
   const MatchResult match = matcher_.Match(points_, Guess(true_pose));
   estimate_ = match.pose;
   last_true_pose_ = true_pose;
+  const auto t1 = Clock::now();
   map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);
-  return Estimate(match, true_pose);
+  const auto t2 = Clock::now();
+  const LocalisationEstimate estimate = Estimate(match, true_pose);
+  const auto t3 = Clock::now();
+  timing_ = {micros(t0, t1), micros(t2, t3), map_updated_ ? micros(t1, t2) : 0.0};
+  return estimate;
 }
 
 LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
-  const std::vector<Eigen::Vector2d> normals = EstimateNormals(scan_points_, lidar_.num_samples());
+  const std::vector<Eigen::Vector2d> normals = EstimateNormals(scan_points_);
   const Eigen::Matrix3d point_to_line = PointToLineHessian(scan_points_, normals, match.pose);
   const PoseCovariance map_gradient = CovarianceFromHessian(match.map_gradient_hessian, options_.sigma_m());
   const PoseCovariance line = CovarianceFromHessian(point_to_line, options_.sigma_m());

@@ -12,6 +12,13 @@
 
 namespace lsnav::actors::slam {
 
+// Where the last Update()'s time went, in microseconds.
+struct LocaliserTiming {
+  double match_us = 0;
+  double covariance_us = 0;
+  double update_us = 0;  // 0 if the map was not updated
+};
+
 struct LocalisationEstimate {
   common::Pose2 pose;             // what the agent is told
   PoseCovariance covariance;      // of the configured covariance_model
@@ -37,6 +44,7 @@ class Localiser {
   const ScanMatcher& matcher() const { return matcher_; }
   // Whether the last Update() integrated its scan into the map.
   bool map_updated() const { return map_updated_; }
+  const LocaliserTiming& last_timing() const { return timing_; }
 
  private:
   void ExtractPoints(const std::vector<float>& scan);
@@ -50,6 +58,7 @@ class Localiser {
   common::Pose2 estimate_;
   common::Pose2 last_true_pose_;
   bool map_updated_ = false;
+  LocaliserTiming timing_;
   std::vector<ScanPoint> scan_points_;
   std::vector<Eigen::Vector2d> points_;
   std::vector<Eigen::Vector2d> unit_;  // beam directions in the robot frame

@@ -15,6 +15,7 @@ constexpr float kMaxLogOdds = 20.0f;
 
 OccupancyGrid::OccupancyGrid(double cell_size, double size, double p_free, double p_occupied)
     : cell_size_(cell_size),
+      inverse_cell_size_(1.0 / cell_size),
       side_(static_cast<int>(std::ceil(size / cell_size))),
       free_log_odds_(LogOddsOf(p_free)),
       occupied_log_odds_(LogOddsOf(p_occupied)),
@@ -45,7 +46,8 @@ void OccupancyGrid::Reset(const Eigen::Vector2d& centre) {
 }
 
 Eigen::Vector2d OccupancyGrid::ToCell(const Eigen::Vector2d& point) const {
-  return (point - corner_) / cell_size_ - Eigen::Vector2d::Constant(0.5);
+  return {(point.x() - corner_.x()) * inverse_cell_size_ - 0.5,
+          (point.y() - corner_.y()) * inverse_cell_size_ - 0.5};
 }
 
 void OccupancyGrid::Touch(int x, int y) {
@@ -102,7 +104,7 @@ double OccupancyGrid::Interpolate(const Eigen::Vector2d& point, Eigen::Vector2d*
   const Eigen::Vector2d c = ToCell(point);
   const int x = static_cast<int>(std::floor(c.x()));
   const int y = static_cast<int>(std::floor(c.y()));
-  if (!Inside(x, y) || !Inside(x + 1, y + 1)) {
+  if (x < 0 || y < 0 || x + 1 >= side_ || y + 1 >= side_) {
     gradient->setZero();
     return 0.5;
   }
@@ -111,8 +113,8 @@ double OccupancyGrid::Interpolate(const Eigen::Vector2d& point, Eigen::Vector2d*
   const double m00 = probability_[i], m10 = probability_[i + 1];
   const double m01 = probability_[i + side_], m11 = probability_[i + side_ + 1];
   // The exact derivative of the bilinear interpolant (Hector's code swaps fx and fy here).
-  gradient->x() = ((1 - fy) * (m10 - m00) + fy * (m11 - m01)) / cell_size_;
-  gradient->y() = ((1 - fx) * (m01 - m00) + fx * (m11 - m10)) / cell_size_;
+  gradient->x() = ((1 - fy) * (m10 - m00) + fy * (m11 - m01)) * inverse_cell_size_;
+  gradient->y() = ((1 - fx) * (m01 - m00) + fx * (m11 - m10)) * inverse_cell_size_;
   return (1 - fy) * ((1 - fx) * m00 + fx * m10) + fy * ((1 - fx) * m01 + fx * m11);
 }
 

@@ -46,6 +46,7 @@ class OccupancyGrid {
   void Set(int index, float log_odds);
 
   const double cell_size_;
+  const double inverse_cell_size_;  // multiplications, not divisions, in the hot path
   const int side_;
   const float free_log_odds_;
   const float occupied_log_odds_;

@@ -1,8 +1,8 @@
 #include "actors/slam/point_to_line.h"
 
-#include <Eigen/Eigenvalues>
-
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace lsnav::actors::slam {
 namespace {
@@ -16,33 +16,66 @@ constexpr double kMaxLineness = 0.02;          // smaller / larger scatter eigen
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, int num_beams) {
-  std::vector<int> by_beam(num_beams, -1);
-  for (size_t i = 0; i < points.size(); ++i) by_beam[points[i].beam] = static_cast<int>(i);
-
-  std::vector<Eigen::Vector2d> normals(points.size(), Eigen::Vector2d::Zero());
-  for (size_t i = 0; i < points.size(); ++i) {
-    Eigen::Vector2d neighbourhood[2 * kNeighbourBeams + 1];  // NOLINT: fixed, small
-    int count = 0;
-    for (int d = -kNeighbourBeams; d <= kNeighbourBeams; ++d) {
-      const int j = by_beam[((points[i].beam + d) % num_beams + num_beams) % num_beams];
-      if (j < 0 || (points[j].point - points[i].point).norm() > kMaxNeighbourDistance) continue;
-      neighbourhood[count++] = points[j].point;
-    }
-    if (count < kMinNeighbourhood) continue;
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (int k = 0; k < count; ++k) mean += neighbourhood[k];
-    mean /= count;
-    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-    for (int k = 0; k < count; ++k) {
-      const Eigen::Vector2d d = neighbourhood[k] - mean;
-      scatter += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
-    if (solver.eigenvalues()[1] <= 0 || solver.eigenvalues()[0] > kMaxLineness * solver.eigenvalues()[1]) {
+std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points) {
+  const int n = static_cast<int>(points.size());
+  std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());
+  if (n == 0) return normals;
+  // Runs of points from consecutive beams that are close to each other: a neighbourhood
+  // never spans a gap or a jump between surfaces. Prefix sums over each run then give
+  // any window's scatter in constant time.
+  std::vector<int> run_start(n);
+  for (int i = 0; i < n; ++i) {
+    const bool continues = i > 0 && points[i].beam == points[i - 1].beam + 1 &&
+                           (points[i].point - points[i - 1].point).norm() <= kMaxNeighbourDistance;
+    run_start[i] = continues ? run_start[i - 1] : i;
+  }
+  std::vector<int> run_end(n);
+  for (int i = n - 1; i >= 0; --i) run_end[i] = (i + 1 < n && run_start[i + 1] == run_start[i]) ? run_end[i + 1] : i;
+  // prefix[i] = sums over points [0, i): x, y, xx, xy, yy.
+  std::vector<std::array<double, 5>> prefix(n + 1, {0, 0, 0, 0, 0});
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = points[i].point;
+    prefix[i + 1] = {prefix[i][0] + p.x(), prefix[i][1] + p.y(), prefix[i][2] + p.x() * p.x(),
+                     prefix[i][3] + p.x() * p.y(), prefix[i][4] + p.y() * p.y()};
+  }
+  const double max_distance2 = kMaxNeighbourDistance * kMaxNeighbourDistance;
+  // The line through the points [lo, hi] of one run: its normal, and how far the points
+  // stray from it (smaller / larger scatter eigenvalue; infinity if too few points).
+  auto fit = [&](int lo, int hi, Eigen::Vector2d* normal) {
+    const int count = hi - lo + 1;
+    if (count < kMinNeighbourhood) return std::numeric_limits<double>::infinity();
+    double sum[5];
+    for (int k = 0; k < 5; ++k) sum[k] = prefix[hi + 1][k] - prefix[lo][k];
+    const double mx = sum[0] / count, my = sum[1] / count;
+    const double sxx = sum[2] - count * mx * mx, sxy = sum[3] - count * mx * my, syy = sum[4] - count * my * my;
+    // Closed-form eigen decomposition of the 2x2 scatter.
+    const double half_trace = 0.5 * (sxx + syy);
+    const double radius = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+    const double larger = half_trace + radius, smaller = half_trace - radius;
+    if (larger <= 0) return std::numeric_limits<double>::infinity();
+    // The eigenvector of the smaller eigenvalue, from whichever row is better conditioned.
+    const Eigen::Vector2d v = sxx - smaller > syy - smaller ? Eigen::Vector2d(-sxy, sxx - smaller)
+                                                            : Eigen::Vector2d(syy - smaller, -sxy);
+    if (v.squaredNorm() <= 0) return std::numeric_limits<double>::infinity();
+    *normal = v.normalized();
+    return smaller / larger;
+  };
+  for (int i = 0; i < n; ++i) {
+    int lo = std::max(run_start[i], i - kNeighbourBeams);
+    int hi = std::min(run_end[i], i + kNeighbourBeams);
+    while (lo < i && (points[lo].point - points[i].point).squaredNorm() > max_distance2) ++lo;
+    while (hi > i && (points[hi].point - points[i].point).squaredNorm() > max_distance2) --hi;
+    Eigen::Vector2d normal;
+    if (fit(lo, hi, &normal) <= kMaxLineness) {
+      normals[i] = normal;
       continue;
     }
-    normals[i] = solver.eigenvectors().col(0);
+    // Near a corner the centred window bends, but a window on one side of the point may
+    // still lie on a single face: keep the straighter one.
+    Eigen::Vector2d left, right;
+    const double left_lineness = fit(lo, i, &left), right_lineness = fit(i, hi, &right);
+    const double best = std::min(left_lineness, right_lineness);
+    if (best <= kMaxLineness) normals[i] = left_lineness <= right_lineness ? left : right;
   }
   return normals;
 }

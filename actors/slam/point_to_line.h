@@ -16,10 +16,11 @@ struct ScanPoint {
 
 // Surface normals at scan points, from their neighbours in the same scan (not from the
 // map, so the result does not depend on the map's cell size or update rule): a line is
-// fitted to the points of the beams within +-10 of each point that lie within 0.3 m of
-// it. Points whose neighbourhood is too sparse or not line-like (corners, clutter) get no
+// fitted to the points of the beams within +-10 of each point, on the same unbroken run
+// of returns and within 0.3 m of it. Points whose neighbourhood is too sparse or not line-like (corners, clutter) get no
 // normal (zero vector) and add no information.
-std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, int num_beams);
+// `points` must be in increasing beam order.
+std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points);
 
 // Gauss-Newton Hessian H = sum J^T J of the point-to-line error
 // e_i = n_i^T (R p_i + t - q_i) at `pose`, in world units (m, m, rad). H does not depend on

@@ -6,6 +6,14 @@
 #include <cmath>
 
 namespace lsnav::actors::slam {
+namespace {
+
+// A level's iterations end early once a step moves less than this fraction of its cell
+// (and turns less than kConvergedAngle): Gauss-Newton on a bilinear grid dithers below it.
+constexpr double kConvergedCells = 0.05;
+constexpr double kConvergedAngle = 2e-3;  // rad
+
+}  // namespace
 
 ScanMatcher::ScanMatcher(const proto::ScanMatcherOptions& options) : options_(options) {
   for (int i = 0; i < options.num_levels(); ++i) {
@@ -43,17 +51,27 @@ void ScanMatcher::Accumulate(const OccupancyGrid& grid, const std::vector<Eigen:
                              const common::Pose2& pose, Eigen::Matrix3d* hessian,
                              Eigen::Vector3d* gradient) const {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  hessian->setZero();
-  gradient->setZero();
+  // The six distinct entries of the symmetric H, summed as scalars: this loop is the
+  // matcher's hot path.
+  double hxx = 0, hxy = 0, hxt = 0, hyy = 0, hyt = 0, htt = 0, bx = 0, by = 0, bt = 0;
   Eigen::Vector2d dm;
   for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2d world = pose.position() + Eigen::Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y());
-    const double m = grid.Interpolate(world, &dm);
-    const double dm_dtheta = dm.x() * (-s * p.x() - c * p.y()) + dm.y() * (c * p.x() - s * p.y());
-    const Eigen::Vector3d j(dm.x(), dm.y(), dm_dtheta);
-    *hessian += j * j.transpose();
-    *gradient += j * (1.0 - m);
+    const double rx = c * p.x() - s * p.y(), ry = s * p.x() + c * p.y();
+    const double m = grid.Interpolate({pose.x + rx, pose.y + ry}, &dm);
+    const double jt = -dm.x() * ry + dm.y() * rx;  // dM/dtheta
+    const double r = 1.0 - m;
+    hxx += dm.x() * dm.x();
+    hxy += dm.x() * dm.y();
+    hxt += dm.x() * jt;
+    hyy += dm.y() * dm.y();
+    hyt += dm.y() * jt;
+    htt += jt * jt;
+    bx += dm.x() * r;
+    by += dm.y() * r;
+    bt += jt * r;
   }
+  *hessian << hxx, hxy, hxt, hxy, hyy, hyt, hxt, hyt, htt;
+  *gradient << bx, by, bt;
 }
 
 double ScanMatcher::Cost(const OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points,
@@ -74,14 +92,17 @@ MatchResult ScanMatcher::Match(const std::vector<Eigen::Vector2d>& points, const
   MatchResult result;
   result.pose = guess;
   if (options_.rotation_search_rad() > 0) {
+    // A quarter of the points is enough to rank headings on the coarsest level.
+    sparse_points_.clear();
+    for (size_t i = 0; i < points.size(); i += 4) sparse_points_.push_back(points[i]);
     const OccupancyGrid& coarsest = *levels_.back();
-    double best = Cost(coarsest, points, guess);
+    double best = Cost(coarsest, sparse_points_, guess);
     const int steps = static_cast<int>(options_.rotation_search_rad() / options_.rotation_search_step_rad());
     for (int k = -steps; k <= steps; ++k) {
       if (k == 0) continue;
       common::Pose2 candidate = guess;
       candidate.theta = common::NormalizeAngle(guess.theta + k * options_.rotation_search_step_rad());
-      const double cost = Cost(coarsest, points, candidate);
+      const double cost = Cost(coarsest, sparse_points_, candidate);
       if (cost < best) {
         best = cost;
         result.pose = candidate;
@@ -92,8 +113,18 @@ MatchResult ScanMatcher::Match(const std::vector<Eigen::Vector2d>& points, const
   Eigen::Vector3d gradient;
   for (int level = num_levels() - 1; level >= 0; --level) {
     const int iterations = level == 0 ? options_.fine_iterations() : options_.coarse_iterations();
+    // Coarse cells hold several neighbouring points each; every 2^level-th is enough there.
+    const std::vector<Eigen::Vector2d>* level_points = &points;
+    if (level > 0) {
+      sparse_points_.clear();
+      for (size_t i = 0; i < points.size(); i += 1u << level) sparse_points_.push_back(points[i]);
+      level_points = &sparse_points_;
+    }
     for (int it = 0; it < iterations; ++it) {
-      Accumulate(*levels_[level], points, result.pose, &hessian, &gradient);
+      Accumulate(*levels_[level], *level_points, result.pose, &hessian, &gradient);
+      // The last finest-level Hessian was taken less than a converged step away from the
+      // final pose: it stands for the Hessian there, without another pass.
+      if (level == 0) result.map_gradient_hessian = hessian;
       const Eigen::LDLT<Eigen::Matrix3d> ldlt(hessian);
       if (ldlt.info() != Eigen::Success) break;
       Eigen::Vector3d step = ldlt.solve(gradient);
@@ -108,9 +139,9 @@ MatchResult ScanMatcher::Match(const std::vector<Eigen::Vector2d>& points, const
       result.pose.y += step.y();
       result.pose.theta = common::NormalizeAngle(result.pose.theta + step.z());
       ++result.iterations;
+      if (translation < kConvergedCells * levels_[level]->cell_size() && std::abs(step.z()) < kConvergedAngle) break;
     }
   }
-  Accumulate(*levels_[0], points, result.pose, &result.map_gradient_hessian, &gradient);
   return result;
 }
 

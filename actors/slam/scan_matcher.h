@@ -13,7 +13,8 @@ namespace lsnav::actors::slam {
 
 struct MatchResult {
   common::Pose2 pose;
-  // H = sum J^T J of Hector's error 1 - M(S_i(xi)) at `pose`, on the finest level, in
+  // H = sum J^T J of Hector's error 1 - M(S_i(xi)) at `pose` (at the last finest-level
+  // iterate, within one converged step of it), on the finest level, in
   // world units (m, m, rad). Computed with per-metre map gradients, which is Hector's
   // cell-unit Hessian with its translational terms scaled by 1/r^2 and cross terms by 1/r.
   Eigen::Matrix3d map_gradient_hessian = Eigen::Matrix3d::Zero();
@@ -53,7 +54,8 @@ class ScanMatcher {
   const proto::ScanMatcherOptions options_;
   std::vector<std::unique_ptr<OccupancyGrid>> levels_;  // 0 is the finest
   common::Pose2 last_update_pose_;
-  mutable std::vector<Eigen::Vector2d> world_points_;  // scratch, reused between calls
+  std::vector<Eigen::Vector2d> world_points_;           // scratch for Integrate()
+  mutable std::vector<Eigen::Vector2d> sparse_points_;  // scratch for Match()
 };
 
 }  // namespace lsnav::actors::slam
