@@ -6,6 +6,7 @@ add_library(lsnav_sim STATIC
   sim/map_geometry.cc
   sim/map_loader.cc
   sim/pose_sampler.cc
+  sim/range_noise.cc
   sim/ray_caster.cc
   sim/sim_benchmark.cc
   sim/svg_renderer.cc
@@ -31,6 +32,18 @@ lsnav_add_test(slam_test
   SOURCES slam/occupancy_grid_test.cc slam/point_to_line_test.cc slam/pose_covariance_test.cc
           slam/scan_matcher_test.cc
   LIBS lsnav_slam)
+
+# The navigation task: eq. 8 rewards, outcomes, observations from the estimated pose.
+add_library(lsnav_env STATIC
+  env/baseline_policies.cc
+  env/env_benchmark.cc
+  env/nav_env.cc
+  env/nav_map.cc
+  env/observation.cc
+  env/rollout.cc)
+target_link_libraries(lsnav_env PUBLIC lsnav_slam lsnav_sim lsnav_common)
+
+lsnav_add_test(env_test SOURCES env/nav_env_test.cc LIBS lsnav_env)
 
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc

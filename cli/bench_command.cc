@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "actors/env/env_benchmark.h"
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
 #include "common/cli/command_line.h"
@@ -70,6 +71,31 @@ int RunScanMatch(const ScanMatchFlags& flags) {
   return 0;
 }
 
+struct EnvFlags {
+  common::ConfigFlags config;
+  bool json = false;
+  int steps = 20000;
+};
+
+int RunEnv(const EnvFlags& flags) {
+  proto::ExperimentConfig config;
+  std::string error;
+  proto::EnvBenchmark result;
+  if (!flags.config.Load(&config, &error) || !actors::env::RunEnvBenchmark(config, flags.steps, &result, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  if (flags.json) {
+    std::printf("%s\n", common::ToJson(result).c_str());
+    return 0;
+  }
+  std::printf("map %s, %d env steps (%d episodes), %d scans per step, one core\n", result.map().c_str(),
+              result.steps(), result.episodes(), result.action_repeat());
+  std::printf("  env steps/s   %8.0f\n  scans/s       %8.0f\n  step, median  %8.1f us\n", result.env_steps_per_s(),
+              result.scans_per_s(), result.step_us());
+  return 0;
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App* app, int* exit_code) {
@@ -93,6 +119,13 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   scanmatch_cmd->callback([scanmatch, exit_code] { *exit_code = RunScanMatch(*scanmatch); });
+
+  auto env = std::make_shared<EnvFlags>();
+  CLI::App* env_cmd = bench->add_subcommand("env", "full environment steps: physics, scans, matching, reward");
+  env->config.AddTo(env_cmd);
+  env_cmd->add_flag("--json", env->json, "print one JSON object");
+  env_cmd->add_option("--steps", env->steps, "env steps timed")->check(CLI::PositiveNumber)->capture_default_str();
+  env_cmd->callback([env, exit_code] { *exit_code = RunEnv(*env); });
 }
 
 }  // namespace lsnav::cli

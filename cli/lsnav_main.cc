@@ -8,6 +8,7 @@
 #include "cli/config_command.h"
 #include "cli/locdemo_command.h"
 #include "cli/render_command.h"
+#include "cli/rollout_command.h"
 #include "common/cli/command_line.h"
 #include "common/logging/process_logger.h"
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   lsnav::cli::AddConfigCommand(&app, &exit_code);
   lsnav::cli::AddRenderCommand(&app, &exit_code);
+  lsnav::cli::AddRolloutCommand(&app, &exit_code);
   lsnav::cli::AddLocDemoCommand(&app, &exit_code);
   lsnav::cli::AddCalibrateCommand(&app, &exit_code);
   lsnav::cli::AddBenchCommand(&app, &exit_code);

@@ -1,6 +1,6 @@
 # Protobuf schemas: configs (and, later, maps and checkpoints).
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lsnav/proto)
-add_library(lsnav_proto STATIC config.proto map.proto episode.proto bench.proto localisation.proto)
+add_library(lsnav_proto STATIC bench.proto config.proto episode.proto localisation.proto map.proto)
 protobuf_generate(TARGET lsnav_proto LANGUAGE cpp
                   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/lsnav/proto)

@@ -55,8 +55,8 @@ TEST(Calibrate, ReportsAucAndAThresholdNearTheShippedOne) {
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &report).ok()) << run.out;
   EXPECT_GT(report.roc_auc(), 0.95);
   EXPECT_LE(report.false_alarm_rate(), 0.0101);
-  // configs/paper.textproto's det_threshold (4e-16) came from this command.
-  EXPECT_NEAR(report.suggested_log10_det_threshold(), std::log10(4e-16), 0.15);
+  // configs/paper.textproto's det_threshold (1.2e-16) came from this command.
+  EXPECT_NEAR(report.suggested_log10_det_threshold(), std::log10(1.2e-16), 0.15);
 }
 
 }  // namespace

@@ -75,25 +75,31 @@ double ClearanceGrid::Search(int source, int target, std::vector<int>* parent) c
   }
   std::vector<double> cost(component_.size(), kInf);
   if (parent != nullptr) parent->assign(component_.size(), -1);
-  using Entry = std::pair<double, int>;
+  // A*, with the octile distance (exact on an obstacle-free 8-connected grid) as heuristic.
+  const int tx = target % width_, ty = target / width_;
+  auto heuristic = [&](int i) {
+    const int dx = std::abs(i % width_ - tx), dy = std::abs(i / width_ - ty);
+    return cell_size_ * (std::max(dx, dy) + (M_SQRT2 - 1) * std::min(dx, dy));
+  };
+  using Entry = std::pair<double, int>;  // (cost + heuristic, cell)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   cost[source] = 0;
-  open.push({0, source});
+  open.push({heuristic(source), source});
   while (!open.empty()) {
-    const auto [d, i] = open.top();
+    const auto [f, i] = open.top();
     open.pop();
     if (i == target) break;
-    if (d > cost[i]) continue;
+    if (f > cost[i] + heuristic(i) + 1e-9) continue;  // a stale entry
     for (int n = 0; n < 8; ++n) {
       const int x = i % width_ + kDx[n], y = i / width_ + kDy[n];
       if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
       const int j = y * width_ + x;
       if (component_[j] < 0) continue;
       const double step = (n < 4 ? 1.0 : M_SQRT2) * cell_size_;
-      if (d + step < cost[j]) {
-        cost[j] = d + step;
+      if (cost[i] + step < cost[j]) {
+        cost[j] = cost[i] + step;
         if (parent != nullptr) (*parent)[j] = i;
-        open.push({cost[j], j});
+        open.push({cost[j] + heuristic(j), j});
       }
     }
   }

@@ -45,7 +45,7 @@ class ClearanceGrid {
  private:
   int Index(const Eigen::Vector2d& p) const;  // -1 outside the grid
   Eigen::Vector2d Centre(int index) const;
-  // Dijkstra over free cells; fills `parent` (if given) for path recovery.
+  // A* over free cells; fills `parent` (if given) for path recovery.
   double Search(int source, int target, std::vector<int>* parent) const;
 
   Eigen::Vector2d origin_;

@@ -7,8 +7,7 @@ namespace lsnav::actors::sim {
 Lidar::Lidar(const proto::LidarOptions& options, const MapGeometry& geometry, uint64_t seed)
     : options_(options),
       caster_(geometry, options.num_samples()),
-      rng_(seed),
-      noise_(0.0f, static_cast<float>(options.noise_stddev_m())) {}
+      noise_(options.noise_stddev_m(), seed) {}
 
 void Lidar::ScanNoiseFree(const common::Pose2& pose, std::vector<float>* ranges,
                           std::vector<int>* segment_ids) const {
@@ -27,7 +26,7 @@ void Lidar::Scan(const common::Pose2& pose, std::vector<float>* ranges) {
   const auto lo = static_cast<float>(options_.range_min_m());
   const auto hi = static_cast<float>(options_.range_max_m());
   for (float& r : *ranges) {
-    if (r < hi) r = std::clamp(r + noise_(rng_), lo, hi);  // no return stays "no return"
+    if (r < hi) r = std::clamp(r + noise_.Draw(), lo, hi);  // no return stays "no return"
   }
 }
 

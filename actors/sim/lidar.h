@@ -1,9 +1,9 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
+#include "actors/sim/range_noise.h"
 #include "actors/sim/ray_caster.h"
 #include "lsnav/proto/config.pb.h"
 
@@ -19,7 +19,7 @@ class Lidar {
  public:
   Lidar(const proto::LidarOptions& options, const MapGeometry& geometry, uint64_t seed);
 
-  void Reseed(uint64_t seed) { rng_.seed(seed); }
+  void Reseed(uint64_t seed) { noise_.Reseed(seed); }
 
   // The raw scan, with noise.
   void Scan(const common::Pose2& pose, std::vector<float>* ranges);
@@ -32,8 +32,7 @@ class Lidar {
  private:
   const proto::LidarOptions options_;
   RayCaster caster_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<float> noise_;
+  RangeNoise noise_;
 };
 
 // The agent's beams from a raw scan: beam j is the minimum of the k = N/num_beams raw

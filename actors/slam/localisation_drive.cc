@@ -12,7 +12,7 @@
 namespace lsnav::actors::slam {
 namespace {
 
-constexpr double kPathClearance = 0.3;  // metres: keeps the noisy driver off the walls
+constexpr double kPathClearance = 0.5;  // metres: paths keep to the middle of passages, as a cautious planner would
 constexpr double kWaypointSpacing = 0.3;  // metres
 constexpr double kTurnNoise = 0.05;  // rad/s
 

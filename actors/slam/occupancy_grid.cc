@@ -100,24 +100,6 @@ void OccupancyGrid::Update(const Eigen::Vector2d& origin,
   }
 }
 
-double OccupancyGrid::Interpolate(const Eigen::Vector2d& point, Eigen::Vector2d* gradient) const {
-  const Eigen::Vector2d c = ToCell(point);
-  const int x = static_cast<int>(std::floor(c.x()));
-  const int y = static_cast<int>(std::floor(c.y()));
-  if (x < 0 || y < 0 || x + 1 >= side_ || y + 1 >= side_) {
-    gradient->setZero();
-    return 0.5;
-  }
-  const double fx = c.x() - x, fy = c.y() - y;
-  const int i = CellIndex(x, y);
-  const double m00 = probability_[i], m10 = probability_[i + 1];
-  const double m01 = probability_[i + side_], m11 = probability_[i + side_ + 1];
-  // The exact derivative of the bilinear interpolant (Hector's code swaps fx and fy here).
-  gradient->x() = ((1 - fy) * (m10 - m00) + fy * (m11 - m01)) * inverse_cell_size_;
-  gradient->y() = ((1 - fx) * (m01 - m00) + fx * (m11 - m10)) * inverse_cell_size_;
-  return (1 - fy) * ((1 - fx) * m00 + fx * m10) + fy * ((1 - fx) * m01 + fx * m11);
-}
-
 double OccupancyGrid::Probability(const Eigen::Vector2d& point) const {
   const Eigen::Vector2d c = ToCell(point);
   const int x = static_cast<int>(std::lround(c.x())), y = static_cast<int>(std::lround(c.y()));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -28,8 +29,25 @@ class OccupancyGrid {
   void Update(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& endpoints);
 
   // Occupancy probability at a world point, bilinearly interpolated between cell centres,
-  // and its exact gradient (per metre). Outside the grid: 0.5 and zero gradient.
-  double Interpolate(const Eigen::Vector2d& point, Eigen::Vector2d* gradient) const;
+  // and its exact gradient (per metre). Outside the grid: 0.5 and zero gradient. Inline:
+  // the scan matcher calls it a few thousand times per scan.
+  double Interpolate(const Eigen::Vector2d& point, Eigen::Vector2d* gradient) const {
+    const double cx = (point.x() - corner_.x()) * inverse_cell_size_ - 0.5;
+    const double cy = (point.y() - corner_.y()) * inverse_cell_size_ - 0.5;
+    const int x = static_cast<int>(std::floor(cx));
+    const int y = static_cast<int>(std::floor(cy));
+    if (x < 0 || y < 0 || x + 1 >= side_ || y + 1 >= side_) {
+      gradient->setZero();
+      return 0.5;
+    }
+    const double fx = cx - x, fy = cy - y;
+    const float* row = probability_.data() + CellIndex(x, y);
+    const double m00 = row[0], m10 = row[1], m01 = row[side_], m11 = row[side_ + 1];
+    // The exact derivative of the bilinear interpolant (Hector's code swaps fx and fy here).
+    gradient->x() = ((1 - fy) * (m10 - m00) + fy * (m11 - m01)) * inverse_cell_size_;
+    gradient->y() = ((1 - fx) * (m01 - m00) + fx * (m11 - m10)) * inverse_cell_size_;
+    return (1 - fy) * ((1 - fx) * m00 + fx * m10) + fy * ((1 - fx) * m01 + fx * m11);
+  }
 
   /// probability of the cell holding a world point (0.5 if unknown or outside)
   double Probability(const Eigen::Vector2d& point) const;

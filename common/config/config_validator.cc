@@ -132,6 +132,7 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
   r.Positive("goal_tolerance", o.goal_tolerance());
   r.AtLeast("max_steps", o.max_steps(), 1);
   r.AtLeast("action_repeat", o.action_repeat(), 1);
+  r.NonNegative("false_arrival_margin_m", o.false_arrival_margin_m());
 }
 
 void ValidateNetwork(const proto::ExperimentConfig& c, const Rules& r) {

@@ -1,0 +1,162 @@
+#include "actors/env/nav_env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "actors/env/observation.h"
+
+namespace lsnav::actors::env {
+namespace {
+
+void AddPose(const common::Pose2& p, google::protobuf::RepeatedPtrField<proto::Pose>* poses) {
+  proto::Pose* pose = poses->Add();
+  pose->set_x(p.x);
+  pose->set_y(p.y);
+  pose->set_theta(p.theta);
+}
+
+}  // namespace
+
+proto::Outcome Judge(const StepEvents& e) {
+  if (e.lost) return proto::LOST;
+  if (e.collided) return proto::COLLISION;
+  if (e.arrived) return e.really_there ? proto::SUCCESS : proto::FALSE_ARRIVAL;
+  if (e.out_of_steps) return proto::TIMEOUT;
+  return proto::OUTCOME_UNSPECIFIED;
+}
+
+double Reward(proto::Outcome outcome, double progress, const proto::RewardOptions& reward) {
+  switch (outcome) {
+    case proto::LOST: return reward.r_lost();
+    case proto::COLLISION: return reward.r_collision();
+    case proto::SUCCESS: return reward.r_goal();
+    case proto::FALSE_ARRIVAL: return reward.r_false_arrival();
+    default: return reward.distance_rate() * progress;  // running, or TIMEOUT
+  }
+}
+
+NavEnv::NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavMap> map, uint64_t seed)
+    : config_(config),
+      map_(std::move(map)),
+      world_(config.simulator(), config.robot(), map_->geometry()),
+      lidar_(config.lidar(), map_->geometry(), seed ^ 0x9e3779b97f4a7c15ULL),
+      localiser_(config.localisation(), config.lidar(), seed ^ 0x632be59bd9b4e019ULL),
+      rng_(seed),
+      log10_threshold_(std::log10(config.env().det_threshold())) {}
+
+const std::vector<float>& NavEnv::Reset() {
+  common::Pose2 start;
+  Eigen::Vector2d goal;
+  // The sampler only fails on maps without free space, which validation rules out.
+  if (!map_->sampler().Sample(&rng_, &start, &goal)) goal = start.position();
+  return ResetTo(start, goal, "");
+}
+
+const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eigen::Vector2d& goal,
+                                          const std::string& scenario_name) {
+  goal_ = goal;
+  world_.Reset(start);
+  lidar_.Scan(start, &scan_);
+  const slam::LocalisationEstimate estimate = localiser_.Reset(start, scan_);
+  const common::Pose2 believed =
+      config_.localisation().pose_source() == proto::GROUND_TRUTH ? start : estimate.pose;
+
+  record_.Clear();
+  record_.set_map(map_->map().name());
+  record_.set_scenario(scenario_name);
+  record_.set_shortest_path_m(map_->ShortestPath(start.position(), goal));
+  record_.set_max_log10_det(estimate.covariance.log10_det);
+  trajectory_.Clear();
+  trajectory_.set_map(map_->map().name());
+  trajectory_.set_scenario(scenario_name);
+  trajectory_.mutable_goal()->set_x(goal.x());
+  trajectory_.mutable_goal()->set_y(goal.y());
+  AddPose(start, trajectory_.mutable_true_poses());
+  AddPose(believed, trajectory_.mutable_estimated_poses());
+
+  log10_det_sum_ = 0;
+  last_distance_ = GoalDistance(believed, goal_);
+  step_ = EnvStep();
+  step_.truth = start;
+  step_.estimate = believed;
+  step_.log10_det = estimate.covariance.log10_det;
+  Observe(believed);
+  return step_.observation;
+}
+
+void NavEnv::Observe(const common::Pose2& estimate) {
+  sim::SectorMinimum(scan_, config_.lidar().num_beams(), &beams_);
+  BuildObservation(beams_, config_.lidar().range_max_m(), estimate, goal_, &step_.observation);
+}
+
+void NavEnv::Finish(proto::Outcome outcome) {
+  step_.done = true;
+  step_.outcome = outcome;
+  record_.set_outcome(outcome);
+  const double shortest = record_.shortest_path_m();
+  record_.set_spl(outcome == proto::SUCCESS && std::isfinite(shortest)
+                      ? shortest / std::max(record_.path_length_m(), shortest)
+                      : 0.0);
+  record_.set_mean_log10_det(record_.steps() > 0 ? log10_det_sum_ / record_.steps() : 0.0);
+  record_.set_final_position_error_m((step_.truth.position() - step_.estimate.position()).norm());
+}
+
+const EnvStep& NavEnv::Step(int action) {
+  const auto& env = config_.env();
+  const double w = env.actions().angular_velocities(std::clamp(action, 0, num_actions() - 1));
+  std::string unused;
+  world_.SetCommand(env.actions().linear_velocity(), w, &unused);  // validated against limits
+
+  const bool ground_truth = config_.localisation().pose_source() == proto::GROUND_TRUTH;
+  double step_log10_det = -std::numeric_limits<double>::infinity();
+  common::Pose2 estimate;
+  const common::Pose2 before = world_.pose();
+  bool collided = false;
+  for (int r = 0; r < env.action_repeat(); ++r) {
+    world_.Advance();
+    const common::Pose2 truth = world_.pose();
+    lidar_.Scan(truth, &scan_);
+    const slam::LocalisationEstimate located = localiser_.Update(scan_, truth);
+    estimate = ground_truth ? truth : located.pose;
+    step_log10_det = std::max(step_log10_det, located.covariance.log10_det);
+    collided = world_.collided();
+    if (collided) break;
+  }
+  const common::Pose2 truth = world_.pose();
+
+  record_.set_steps(record_.steps() + 1);
+  record_.set_path_length_m(record_.path_length_m() + (truth.position() - before.position()).norm());
+  record_.set_max_log10_det(std::max(record_.max_log10_det(), step_log10_det));
+  log10_det_sum_ += step_log10_det;
+  if (map_->geometry().InRegion(truth.position(), proto::UNSAFE)) {
+    record_.set_unsafe_steps(record_.unsafe_steps() + 1);
+    record_.set_entered_unsafe(true);
+  }
+  AddPose(truth, trajectory_.mutable_true_poses());
+  AddPose(estimate, trajectory_.mutable_estimated_poses());
+
+  step_.truth = truth;
+  step_.estimate = estimate;
+  step_.log10_det = step_log10_det;
+  step_.done = false;
+  step_.outcome = proto::OUTCOME_UNSPECIFIED;
+  Observe(estimate);
+
+  const double distance = GoalDistance(estimate, goal_);
+  StepEvents events;
+  events.lost = env.lost_termination() && step_log10_det >= log10_threshold_;
+  events.collided = collided;
+  events.arrived = distance < env.goal_tolerance();
+  events.really_there = GoalDistance(truth, goal_) < env.goal_tolerance() + env.false_arrival_margin_m();
+  events.out_of_steps = record_.steps() >= env.max_steps();
+  const proto::Outcome outcome = Judge(events);
+  step_.reward = Reward(outcome, last_distance_ - distance, env.reward());
+  if (outcome != proto::OUTCOME_UNSPECIFIED) Finish(outcome);
+  last_distance_ = distance;
+  record_.set_episode_return(record_.episode_return() + step_.reward);
+  trajectory_.set_outcome(record_.outcome());
+  return step_;
+}
+
+}  // namespace lsnav::actors::env

@@ -1,0 +1,235 @@
+#include "actors/env/nav_env.h"
+
+#include <gtest/gtest.h>
+
+#include "actors/env/observation.h"
+#include "actors/sim/sim_test_maps.h"
+#include "common/config/experiment_config.h"
+
+namespace lsnav::actors::env {
+namespace {
+
+constexpr int kStraight = 2;  // angular velocity 0 in the paper's action set
+
+proto::ExperimentConfig Config(const std::vector<std::string>& overrides = {}) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_TRUE(common::LoadExperimentConfig(common::kDefaultConfigPath, overrides, &config, &error)) << error;
+  return config;
+}
+
+std::shared_ptr<const NavMap> Map(const std::string& name, const proto::ExperimentConfig& config) {
+  std::string error;
+  auto map = NavMap::Load(name, config, &error);
+  EXPECT_NE(map, nullptr) << error;
+  return map;
+}
+
+std::shared_ptr<const NavMap> Box(const proto::ExperimentConfig& config) {
+  return std::make_shared<const NavMap>(sim::BoxRoom(6, 4), config);
+}
+
+// Drives straight until the episode ends; returns the last step.
+EnvStep DriveStraight(NavEnv* env) {
+  EnvStep step;
+  do step = env->Step(kStraight); while (!step.done);
+  return step;
+}
+
+TEST(NavEnv, ObservationHas74FloatsFromTheEstimatedPose) {
+  const auto config = Config();
+  NavEnv env(config, Box(config), 1);
+  const auto& obs = env.ResetTo({1.0, 2.0, 0.0}, {4.0, 2.0}, "");
+  ASSERT_EQ(obs.size(), 74u);
+  EXPECT_NEAR(obs[72] * kGoalDistanceScale, 3.0, 0.02);
+  EXPECT_NEAR(obs[73], 0.0, 0.01);
+  EXPECT_NEAR(obs[0] * 3.5, 3.5, 1e-6);          // 5 m to the wall ahead: no return
+  EXPECT_NEAR(obs[18] * 3.5, 2.0, 0.05);         // 90 degrees left: the wall at y = 4
+}
+
+TEST(Observation, GoalTermsFollowTheEstimateNotTheTruth) {
+  const std::vector<float> beams(72, 1.0f);
+  std::vector<float> truth_obs, offset_obs;
+  const Eigen::Vector2d goal(3.0, 0.0);
+  BuildObservation(beams, 3.5, {0.0, 0.0, 0.0}, goal, &truth_obs);
+  // An estimate 1 m to the left and turned 90 degrees sees the goal elsewhere.
+  BuildObservation(beams, 3.5, {0.0, 1.0, M_PI / 2}, goal, &offset_obs);
+  EXPECT_NEAR(truth_obs[72] * kGoalDistanceScale, 3.0, 1e-6);
+  EXPECT_NEAR(truth_obs[73], 0.0, 1e-6);
+  EXPECT_NEAR(offset_obs[72] * kGoalDistanceScale, std::sqrt(10.0), 1e-5);
+  EXPECT_NEAR(offset_obs[73] * M_PI, -M_PI / 2 - std::atan2(1.0, 3.0), 1e-5);
+}
+
+TEST(NavEnv, EnvObservationUsesTheDriftedEstimateInACorridor) {
+  const auto config = Config({"env.lost_termination=false"});
+  NavEnv env(config, Map("room_corridor", config), 3);
+  env.ResetTo({4.0, 2.5, 0.0}, {18.0, 2.5}, "");
+  EnvStep step;
+  for (int i = 0; i < 400; ++i) step = env.Step(kStraight);
+  const double drift = (step.truth.position() - step.estimate.position()).norm();
+  ASSERT_GT(drift, 0.5);  // the matcher froze in the featureless corridor
+  EXPECT_NEAR(step.observation[72] * kGoalDistanceScale, GoalDistance(step.estimate, env.goal()), 1e-4);
+  EXPECT_GT(std::abs(step.observation[72] * kGoalDistanceScale - GoalDistance(step.truth, env.goal())), 0.4);
+}
+
+TEST(NavEnv, ShapingRewardIsDistanceRateTimesProgress) {
+  const auto config = Config();
+  NavEnv env(config, Box(config), 1);
+  env.ResetTo({1.0, 2.0, 0.0}, {5.0, 2.0}, "");
+  double previous = GoalDistance(env.Step(kStraight).estimate, env.goal());
+  double total = 0;
+  for (int i = 0; i < 20; ++i) {
+    const EnvStep& step = env.Step(kStraight);
+    ASSERT_FALSE(step.done);
+    const double distance = GoalDistance(step.estimate, env.goal());
+    EXPECT_NEAR(step.reward, config.env().reward().distance_rate() * (previous - distance), 1e-9);
+    total += step.reward;
+    previous = distance;
+  }
+  EXPECT_NEAR(total / 20, 10 * 0.02, 0.01);  // 2 cm of progress per 0.2 s step, on average
+}
+
+TEST(Judge, ChecksEquationEightInOrder) {
+  StepEvents all;
+  all.lost = all.collided = all.arrived = all.really_there = all.out_of_steps = true;
+  EXPECT_EQ(Judge(all), proto::LOST);
+  all.lost = false;
+  EXPECT_EQ(Judge(all), proto::COLLISION);
+  all.collided = false;
+  EXPECT_EQ(Judge(all), proto::SUCCESS);
+  all.really_there = false;
+  EXPECT_EQ(Judge(all), proto::FALSE_ARRIVAL);
+  all.arrived = false;
+  EXPECT_EQ(Judge(all), proto::TIMEOUT);
+  all.out_of_steps = false;
+  EXPECT_EQ(Judge(all), proto::OUTCOME_UNSPECIFIED);
+}
+
+TEST(Judge, RewardsFollowTheOutcome) {
+  const auto reward = Config().env().reward();
+  EXPECT_EQ(Reward(proto::LOST, 0.02, reward), reward.r_lost());
+  EXPECT_EQ(Reward(proto::COLLISION, 0.02, reward), reward.r_collision());
+  EXPECT_EQ(Reward(proto::SUCCESS, 0.02, reward), reward.r_goal());
+  EXPECT_EQ(Reward(proto::FALSE_ARRIVAL, 0.02, reward), reward.r_false_arrival());
+  EXPECT_EQ(Reward(proto::TIMEOUT, 0.02, reward), reward.distance_rate() * 0.02);
+  EXPECT_EQ(Reward(proto::OUTCOME_UNSPECIFIED, -0.01, reward), reward.distance_rate() * -0.01);
+}
+
+TEST(NavEnv, ArrivalIsSuccessWithGoalReward) {
+  const auto config = Config();
+  NavEnv env(config, Box(config), 1);
+  env.ResetTo({1.0, 2.0, 0.0}, {2.0, 2.0}, "");
+  const EnvStep last = DriveStraight(&env);
+  EXPECT_EQ(last.outcome, proto::SUCCESS);
+  EXPECT_EQ(last.reward, config.env().reward().r_goal());
+  EXPECT_EQ(env.record().outcome(), proto::SUCCESS);
+  EXPECT_NEAR(env.record().steps(), (1.0 - 0.2) / 0.02, 2);
+}
+
+TEST(NavEnv, WallContactIsCollision) {
+  const auto config = Config();
+  NavEnv env(config, Box(config), 1);
+  env.ResetTo({5.0, 2.0, 0.0}, {1.0, 1.0}, "");  // facing the wall 1 m away, goal behind
+  const EnvStep last = DriveStraight(&env);
+  EXPECT_EQ(last.outcome, proto::COLLISION);
+  EXPECT_EQ(last.reward, config.env().reward().r_collision());
+}
+
+TEST(NavEnv, LostIsCheckedFirst) {
+  // A threshold every scan exceeds: the first step is LOST even when it also collides.
+  const auto config = Config({"env.det_threshold=1e-40"});
+  NavEnv env(config, Box(config), 1);
+  env.ResetTo({5.83, 2.0, 0.0}, {5.0, 2.0}, "");  // 6 cm from the wall, driving into it
+  const EnvStep& step = env.Step(kStraight);
+  EXPECT_TRUE(step.done);
+  EXPECT_EQ(step.outcome, proto::LOST);
+  EXPECT_EQ(step.reward, config.env().reward().r_lost());
+}
+
+TEST(NavEnv, TimeoutAfterMaxSteps) {
+  const auto config = Config({"env.max_steps=7"});
+  NavEnv env(config, Box(config), 1);
+  env.ResetTo({3.0, 2.0, 0.0}, {1.0, 1.0}, "");
+  for (int i = 0; i < 6; ++i) ASSERT_FALSE(env.Step(0).done);
+  const EnvStep& last = env.Step(0);
+  EXPECT_EQ(last.outcome, proto::TIMEOUT);
+  EXPECT_EQ(env.record().steps(), 7);
+}
+
+TEST(NavEnv, CorridorLosesLocalisation) {
+  const auto config = Config();
+  NavEnv env(config, Map("room_corridor", config), 3);
+  env.ResetTo({3.0, 2.5, 0.0}, {18.0, 2.5}, "");
+  const EnvStep last = DriveStraight(&env);
+  EXPECT_EQ(last.outcome, proto::LOST);
+  EXPECT_GE(last.log10_det, std::log10(config.env().det_threshold()));
+  EXPECT_GT(last.truth.x, 5.0);  // inside the corridor
+}
+
+TEST(NavEnv, WithoutLostTerminationDetIsOnlyRecorded) {
+  const auto config = Config({"env.lost_termination=false"});
+  NavEnv env(config, Map("room_corridor", config), 3);
+  env.ResetTo({3.0, 2.5, 0.0}, {8.0, 2.5}, "");
+  const EnvStep last = DriveStraight(&env);
+  EXPECT_NE(last.outcome, proto::LOST);
+  EXPECT_GE(env.record().max_log10_det(), std::log10(config.env().det_threshold()));
+  EXPECT_TRUE(env.record().entered_unsafe());
+  EXPECT_GT(env.record().unsafe_steps(), 100);
+}
+
+TEST(NavEnv, FalseArrivalWhenTheEstimateArrivesButTheRobotIsElsewhere) {
+  // Down the corridor the estimate lags: it reaches a goal at x = 7.9 while the robot is
+  // well past it.
+  const auto config = Config({"env.lost_termination=false"});
+  NavEnv env(config, Map("room_corridor", config), 3);
+  env.ResetTo({3.0, 2.5, 0.0}, {7.9, 2.5}, "");
+  const EnvStep last = DriveStraight(&env);
+  EXPECT_EQ(last.outcome, proto::FALSE_ARRIVAL);
+  EXPECT_EQ(last.reward, config.env().reward().r_false_arrival());
+  EXPECT_GT(GoalDistance(last.truth, env.goal()), 0.3);
+  // The same drive told the true pose succeeds.
+  const auto truth_config = Config({"env.lost_termination=false", "localisation.pose_source=GROUND_TRUTH"});
+  NavEnv truthful(truth_config, Map("room_corridor", truth_config), 3);
+  truthful.ResetTo({3.0, 2.5, 0.0}, {7.9, 2.5}, "");
+  EXPECT_EQ(DriveStraight(&truthful).outcome, proto::SUCCESS);
+}
+
+TEST(NavEnv, SameSeedSameEpisode) {
+  const auto config = Config();
+  const auto map = Map("train", config);
+  NavEnv a(config, map, 42), b(config, map, 42);
+  for (int episode = 0; episode < 3; ++episode) {
+    EXPECT_EQ(a.Reset(), b.Reset());
+    for (int i = 0; i < 200; ++i) {
+      const EnvStep sa = a.Step(i % 5), sb = b.Step(i % 5);
+      ASSERT_EQ(sa.observation, sb.observation);
+      ASSERT_EQ(sa.reward, sb.reward);
+      if (sa.done) break;
+    }
+  }
+}
+
+TEST(NavEnv, SplUsesTheShortestFeasiblePath) {
+  // A wall across the room from y = 0 to 3 at x = 3: the path from (1, 1) to (5, 1)
+  // goes over its top end, with the robot's radius as clearance.
+  proto::Map map = sim::BoxRoom(6, 4);
+  auto* wall = map.add_walls()->mutable_segment();
+  wall->mutable_a()->set_x(3);
+  wall->mutable_b()->set_x(3);
+  wall->mutable_b()->set_y(3);
+  const auto config = Config({"localisation.pose_source=GROUND_TRUTH"});
+  const NavMap nav_map(map, config);
+  const double around = 2 * std::hypot(2.0, 2.105);
+  EXPECT_GT(nav_map.ShortestPath({1, 1}, {5, 1}), around - 0.05);
+  EXPECT_LT(nav_map.ShortestPath({1, 1}, {5, 1}), around * 1.08);
+  // A straight successful episode: SPL = shortest / max(path, shortest).
+  NavEnv env(config, std::make_shared<const NavMap>(map, config), 1);
+  env.ResetTo({1.0, 3.5, 0.0}, {5.0, 3.5}, "");
+  ASSERT_EQ(DriveStraight(&env).outcome, proto::SUCCESS);
+  const auto& r = env.record();
+  EXPECT_NEAR(r.spl(), r.shortest_path_m() / std::max(r.path_length_m(), r.shortest_path_m()), 1e-12);
+  EXPECT_GT(r.spl(), 0.95);
+}
+
+}  // namespace
+}  // namespace lsnav::actors::env

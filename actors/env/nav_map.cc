@@ -1,0 +1,35 @@
+#include "actors/env/nav_map.h"
+
+#include "actors/sim/map_loader.h"
+
+namespace lsnav::actors::env {
+namespace {
+
+constexpr double kPathCell = 0.1;  // metres
+
+}  // namespace
+
+NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
+    : geometry_(map),
+      sampler_(config.env().sampler(), config.robot().radius_m(), geometry_),
+      path_grid_(geometry_, config.robot().radius_m(), kPathCell) {}
+
+std::shared_ptr<const NavMap> NavMap::Load(const std::string& name_or_path,
+                                           const proto::ExperimentConfig& config, std::string* error) {
+  proto::Map map;
+  if (!sim::LoadMap(name_or_path, config.robot().radius_m(), &map, error)) return nullptr;
+  return std::make_shared<const NavMap>(map, config);
+}
+
+double NavMap::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
+  return path_grid_.ShortestPath(from, to);
+}
+
+const proto::Scenario* NavMap::FindScenario(const std::string& name) const {
+  for (const proto::Scenario& s : map().scenarios()) {
+    if (s.name() == name) return &s;
+  }
+  return nullptr;
+}
+
+}  // namespace lsnav::actors::env

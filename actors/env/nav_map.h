@@ -1,0 +1,39 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "actors/sim/clearance_grid.h"
+#include "actors/sim/map_geometry.h"
+#include "actors/sim/pose_sampler.h"
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::actors::env {
+
+// A loaded map with what every environment on it shares: geometry, the start/goal
+// sampler and the grid that gives shortest paths for SPL. Immutable, so one instance
+// serves any number of environments and threads.
+class NavMap {
+ public:
+  // Loads and validates `name_or_path`; nullptr and `error` on failure.
+  static std::shared_ptr<const NavMap> Load(const std::string& name_or_path,
+                                            const proto::ExperimentConfig& config, std::string* error);
+
+  const proto::Map& map() const { return geometry_.map(); }
+  const sim::MapGeometry& geometry() const { return geometry_; }
+  const sim::PoseSampler& sampler() const { return sampler_; }
+  // Shortest path for a robot-sized disc: 8-connected on a 0.1 m grid, so within ~8% of
+  // the any-angle length.
+  double ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+  // A scenario by name, or nullptr.
+  const proto::Scenario* FindScenario(const std::string& name) const;
+
+  NavMap(const proto::Map& map, const proto::ExperimentConfig& config);
+
+ private:
+  sim::MapGeometry geometry_;
+  sim::PoseSampler sampler_;
+  sim::ClearanceGrid path_grid_;
+};
+
+}  // namespace lsnav::actors::env
