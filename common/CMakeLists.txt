@@ -7,10 +7,12 @@ add_library(lsnav_common STATIC
   config/experiment_config.cc
   config/text_proto_file.cc
   logging/process_logger.cc
+  nn/eigen_q_network.cc
+  nn/network_layout.cc
   plot/line_chart.cc)
 target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lsnav_common PRIVATE LSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI11)
+target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI11 Eigen3::Eigen)
 
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
