@@ -8,6 +8,7 @@ add_library(lsnav_common STATIC
   config/text_proto_file.cc
   logging/process_logger.cc
   nn/eigen_q_network.cc
+  rl/sequence_builder.cc
   nn/network_layout.cc
   plot/line_chart.cc)
 target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
@@ -17,4 +18,5 @@ target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI1
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/text_proto_file_test.cc
+          rl/sequence_builder_test.cc
   LIBS lsnav_common)

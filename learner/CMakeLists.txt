@@ -1,10 +1,18 @@
 # libtorch stays in learner/: its headers are slow to compile and the actors never need them.
 find_package(Torch REQUIRED)
 
-add_library(lsnav_learner STATIC q_network.cc)
-target_link_libraries(lsnav_learner PUBLIC lsnav_common ${TORCH_LIBRARIES})
+add_library(lsnav_learner STATIC
+  n_step.cc
+  q_network.cc
+  replay/rate_limiter.cc
+  replay/recurrent_replay.cc
+  replay/sum_tree.cc
+  trainer.cc)
+target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE ${TORCH_LIBRARIES})
 
-lsnav_add_test(learner_test SOURCES q_network_test.cc LIBS lsnav_learner)
+lsnav_add_test(learner_test
+  SOURCES n_step_test.cc q_network_test.cc replay/recurrent_replay_test.cc trainer_test.cc
+  LIBS lsnav_learner ${TORCH_LIBRARIES})
 
 add_executable(lsnav-learner learner_main.cc)
 target_link_libraries(lsnav-learner PRIVATE lsnav_common)

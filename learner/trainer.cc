@@ -1,0 +1,236 @@
+#include "learner/trainer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <google/protobuf/text_format.h>
+#include <torch/torch.h>
+
+#include <cstdio>
+
+#include "learner/n_step.h"
+#include "learner/q_network.h"
+
+namespace lsnav::learner {
+namespace {
+
+// Sequences -> time-major tensors.
+struct Batch {
+  torch::Tensor observations;  // [L + 1, B, input]
+  torch::Tensor actions;       // [L, B] int64
+  torch::Tensor h0, c0;        // [1, B, H]
+  std::vector<float> rewards, discounts, valid;  // [L * B], time-major
+  std::vector<float> weights;                    // [B]
+};
+
+Batch ToBatch(const std::vector<SampledSequence>& samples, int hidden) {
+  const int batch = static_cast<int>(samples.size());
+  const int length = samples[0].sequence.length;
+  const int input = samples[0].sequence.observation_size;
+  Batch out;
+  out.observations = torch::empty({length + 1, batch, input});
+  out.actions = torch::empty({length, batch}, torch::kInt64);
+  out.h0 = torch::zeros({1, batch, hidden});
+  out.c0 = torch::zeros({1, batch, hidden});
+  out.rewards.resize(static_cast<size_t>(length) * batch);
+  out.discounts.resize(out.rewards.size());
+  out.valid.resize(out.rewards.size());
+  auto obs = out.observations.accessor<float, 3>();
+  auto act = out.actions.accessor<int64_t, 2>();
+  for (int b = 0; b < batch; ++b) {
+    const common::Sequence& s = samples[b].sequence;
+    for (int t = 0; t <= length; ++t) {
+      for (int i = 0; i < input; ++i) obs[t][b][i] = s.observation(t)[i];
+    }
+    for (int t = 0; t < length; ++t) {
+      act[t][b] = s.actions[t];
+      out.rewards[t * batch + b] = s.rewards[t];
+      out.discounts[t * batch + b] = s.discounts[t];
+      out.valid[t * batch + b] = s.valid[t];
+    }
+    if (hidden > 0 && static_cast<int>(s.initial_h.size()) == hidden) {
+      out.h0[0][b].copy_(torch::from_blob(const_cast<float*>(s.initial_h.data()), {hidden}));
+      out.c0[0][b].copy_(torch::from_blob(const_cast<float*>(s.initial_c.data()), {hidden}));
+    }
+    out.weights.push_back(static_cast<float>(samples[b].weight));
+  }
+  return out;
+}
+
+}  // namespace
+
+struct Trainer::Model {
+  Model(const proto::NetworkOptions& network, const proto::LearnerOptions& learner)
+      : online(network),
+        target(network),
+        optimizer(online->parameters(),
+                  torch::optim::AdamOptions(learner.learning_rate()).eps(learner.adam_epsilon())) {}
+  QNetwork online;
+  QNetwork target;
+  torch::optim::Adam optimizer;
+};
+
+Trainer::Trainer(const proto::ExperimentConfig& config, uint64_t seed)
+    : config_(config), layout_(config.network()) {
+  torch::manual_seed(seed);
+  torch::set_num_threads(config.learner().torch_threads());
+  model_ = std::make_unique<Model>(config.network(), config.learner());
+  model_->target->FromFlat(layout_, model_->online->ToFlat(layout_));
+}
+
+Trainer::~Trainer() = default;
+
+UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::vector<double>* priorities) {
+  const auto& learner = config_.learner();
+  const auto& replay = config_.replay();
+  const int hidden = config_.network().recurrent() ? config_.network().lstm_hidden_size() : 0;
+  const Batch batch = ToBatch(samples, hidden);
+  const int b = static_cast<int>(samples.size());
+  const int burn_in = replay.burn_in();
+  const int steps = samples[0].sequence.length - burn_in;  // trained steps
+
+  QNetworkImpl::State online_state{batch.h0, batch.c0}, target_state{batch.h0, batch.c0};
+  const torch::Tensor observations = batch.observations.slice(0, burn_in);
+  if (burn_in > 0) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor warm = batch.observations.slice(0, 0, burn_in);
+    online_state = std::get<1>(model_->online->forward(warm, online_state));
+    target_state = std::get<1>(model_->target->forward(warm, target_state));
+  }
+  const torch::Tensor q = std::get<0>(model_->online->forward(observations, online_state));  // [steps + 1, B, A]
+  std::vector<float> bootstrap(static_cast<size_t>(steps + 1) * b);
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor q_target = std::get<0>(model_->target->forward(observations, target_state));
+    const torch::Tensor best = learner.double_dqn() ? q.argmax(2, true) : q_target.argmax(2, true);
+    const torch::Tensor values = q_target.gather(2, best).squeeze(2).contiguous();
+    const float* v = values.data_ptr<float>();
+    for (size_t i = 0; i < bootstrap.size(); ++i) {
+      bootstrap[i] = learner.value_rescaling() ? UnrescaleValue(v[i], learner.value_rescaling_epsilon()) : v[i];
+    }
+  }
+  const auto tail = [&](const std::vector<float>& v) {
+    return std::vector<float>(v.begin() + static_cast<size_t>(burn_in) * b, v.end());
+  };
+  std::vector<float> targets = NStepTargets(tail(batch.rewards), tail(batch.discounts), bootstrap, steps, b,
+                                            replay.n_step(), learner.gamma());
+  if (learner.value_rescaling()) {
+    for (float& t : targets) t = RescaleValue(t, learner.value_rescaling_epsilon());
+  }
+  const std::vector<float> valid = tail(batch.valid);
+  const torch::Tensor target_tensor = torch::from_blob(targets.data(), {steps, b}).clone();
+  const torch::Tensor mask = torch::from_blob(const_cast<float*>(valid.data()), {steps, b}).clone();
+  const torch::Tensor weights = torch::from_blob(const_cast<float*>(batch.weights.data()), {1, b}).clone();
+
+  const torch::Tensor taken =
+      q.slice(0, 0, steps).gather(2, batch.actions.slice(0, burn_in).unsqueeze(2)).squeeze(2);  // [steps, B]
+  const torch::Tensor td = target_tensor - taken;
+  const torch::Tensor huber =
+      torch::nn::functional::huber_loss(taken, target_tensor, torch::nn::functional::HuberLossFuncOptions().reduction(torch::kNone));
+  const torch::Tensor loss = (huber * mask * weights).sum() / mask.sum().clamp_min(1.0);
+
+  model_->optimizer.zero_grad();
+  loss.backward();
+  torch::nn::utils::clip_grad_norm_(model_->online->parameters(), learner.max_grad_norm());
+  model_->optimizer.step();
+  ++updates_;
+  if (updates_ % learner.target_update_period() == 0) model_->target->FromFlat(layout_, model_->online->ToFlat(layout_));
+
+  // Priorities from |delta| over each sequence's valid trained steps.
+  const torch::Tensor abs_td = (td.detach().abs() * mask).contiguous();
+  const auto a = abs_td.accessor<float, 2>();
+  const auto m = mask.accessor<float, 2>();
+  priorities->assign(b, 0.0);
+  double total_abs = 0, count = 0;
+  for (int j = 0; j < b; ++j) {
+    double max_abs = 0, sum = 0, n = 0;
+    for (int t = 0; t < steps; ++t) {
+      if (m[t][j] == 0) continue;
+      max_abs = std::max<double>(max_abs, a[t][j]);
+      sum += a[t][j];
+      ++n;
+    }
+    const double mean_abs = n > 0 ? sum / n : 0;
+    (*priorities)[j] = replay.priority_eta() * max_abs + (1 - replay.priority_eta()) * mean_abs;
+    total_abs += sum;
+    count += n;
+  }
+  UpdateStats stats;
+  stats.loss = loss.item<double>();
+  stats.mean_q = (taken.detach() * mask).sum().item<double>() / std::max(1.0, count);
+  stats.mean_abs_td = count > 0 ? total_abs / count : 0;
+  return stats;
+}
+
+std::vector<float> Trainer::OnlineWeights() const { return model_->online->ToFlat(layout_); }
+
+std::vector<float> Trainer::QValues(const std::vector<float>& observations, int steps) const {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor obs =
+      torch::from_blob(const_cast<float*>(observations.data()), {steps, 1, config_.network().input_size()}).clone();
+  const torch::Tensor q = std::get<0>(model_->online->forward(obs, model_->online->InitialState(1))).contiguous();
+  return std::vector<float>(q.data_ptr<float>(), q.data_ptr<float>() + q.numel());
+}
+
+bool Trainer::Save(const std::string& path, std::string* error) const {
+  const std::string temporary = path + ".tmp";
+  try {
+    torch::serialize::OutputArchive archive;
+    torch::serialize::OutputArchive online, target, optimizer;
+    model_->online->save(online);
+    model_->target->save(target);
+    model_->optimizer.save(optimizer);
+    archive.write("online", online);
+    archive.write("target", target);
+    archive.write("optimizer", optimizer);
+    archive.write("updates", torch::tensor(updates_));
+    archive.write("layout_hash", torch::tensor(static_cast<int64_t>(layout_.hash())));
+    std::string config_text;
+    google::protobuf::TextFormat::PrintToString(config_, &config_text);
+    archive.write("config", c10::IValue(config_text));
+    archive.save_to(temporary);
+  } catch (const c10::Error& e) {
+    *error = path + ": cannot write checkpoint (" + e.what_without_backtrace() + ")";
+    return false;
+  }
+  // fsync so that the rename never exposes a file whose data is still in flight.
+  const int fd = ::open(temporary.c_str(), O_RDONLY);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    *error = path + ": cannot write checkpoint";
+    return false;
+  }
+  return true;
+}
+
+bool Trainer::Load(const std::string& path, std::string* error) {
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    torch::Tensor hash, updates;
+    archive.read("layout_hash", hash);
+    if (static_cast<uint64_t>(hash.item<int64_t>()) != layout_.hash()) {
+      *error = path + ": checkpoint is for another network layout (hash " +
+               std::to_string(static_cast<uint64_t>(hash.item<int64_t>())) + ", config has " +
+               std::to_string(layout_.hash()) + ")";
+      return false;
+    }
+    torch::serialize::InputArchive online, target, optimizer;
+    archive.read("online", online);
+    archive.read("target", target);
+    archive.read("optimizer", optimizer);
+    model_->online->load(online);
+    model_->target->load(target);
+    model_->optimizer.load(optimizer);
+    archive.read("updates", updates);
+    updates_ = updates.item<int64_t>();
+  } catch (const c10::Error& e) {
+    *error = path + ": not a readable lsnav checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 120) + ")";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace lsnav::learner

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/nn/network_layout.h"
+#include "learner/replay/recurrent_replay.h"
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::learner {
+
+struct UpdateStats {
+  double loss = 0;
+  double mean_q = 0;
+  double mean_abs_td = 0;
+};
+
+// The LSTM-DQN learner: double DQN with a target network copied every
+// target_update_period updates, n-step targets, R2D2 burn-in (the first burn_in steps
+// of each sequence only warm up both networks' states, without gradient), Huber loss
+// weighted by importance weights, Adam and gradient-norm clipping, optional value
+// rescaling. libtorch stays behind this header. Not thread-safe: one training thread.
+class Trainer {
+ public:
+  Trainer(const proto::ExperimentConfig& config, uint64_t seed);
+  ~Trainer();
+
+  // One update on a sampled batch; fills one new priority per sequence,
+  // eta * max|delta| + (1 - eta) * mean|delta| over its trained steps.
+  UpdateStats Update(const std::vector<SampledSequence>& batch, std::vector<double>* priorities);
+
+  std::vector<float> OnlineWeights() const;
+  const common::NetworkLayout& layout() const { return layout_; }
+  int64_t updates() const { return updates_; }
+
+  // Checkpoints hold the model, the target, the optimiser, the update count and the
+  // config, written atomically (temporary file, fsync, rename). Load fails with one
+  // line naming the file and the problem (unreadable, corrupt, another layout).
+  bool Save(const std::string& path, std::string* error) const;
+  bool Load(const std::string& path, std::string* error);
+
+  // Q-values of the online network for observations [T, 1, input] from a zero state.
+  std::vector<float> QValues(const std::vector<float>& observations, int steps) const;
+
+ private:
+  struct Model;
+  const proto::ExperimentConfig config_;
+  const common::NetworkLayout layout_;
+  std::unique_ptr<Model> model_;
+  int64_t updates_ = 0;
+};
+
+}  // namespace lsnav::learner

@@ -1,0 +1,117 @@
+#include "learner/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "common/config/experiment_config.h"
+
+namespace lsnav::learner {
+namespace {
+
+proto::ExperimentConfig Config(const std::vector<std::string>& overrides = {}) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_TRUE(common::LoadExperimentConfig(common::kDefaultConfigPath, overrides, &config, &error)) << error;
+  return config;
+}
+
+// A batch where action 0 pays 1 and ends the episode; other actions pay 0 and end it.
+std::vector<SampledSequence> BanditBatch(const proto::ExperimentConfig& config, std::mt19937_64* rng) {
+  const int length = config.replay().sequence_length();
+  const int input = config.network().input_size();
+  std::uniform_real_distribution<float> u(0, 1);
+  std::uniform_int_distribution<int> action(0, config.network().num_actions() - 1);
+  std::vector<SampledSequence> batch;
+  for (int b = 0; b < config.learner().batch_size(); ++b) {
+    common::Sequence s;
+    s.length = length;
+    s.observation_size = input;
+    for (int i = 0; i < (length + 1) * input; ++i) s.observations.push_back(u(*rng));
+    for (int t = 0; t < length; ++t) {
+      s.actions.push_back(action(*rng));
+      s.rewards.push_back(s.actions.back() == 0 ? 1.0f : 0.0f);
+      s.discounts.push_back(0.0f);
+      s.valid.push_back(1);
+    }
+    s.initial_h.assign(config.network().lstm_hidden_size(), 0.0f);
+    s.initial_c.assign(config.network().lstm_hidden_size(), 0.0f);
+    batch.push_back({b, 1.0, std::move(s)});
+  }
+  return batch;
+}
+
+TEST(Trainer, LearnsAOneStepBandit) {
+  // Short sequences keep the test quick; the learning problem is the same.
+  const auto config = Config({"learner.learning_rate=1e-3", "replay.sequence_length=12", "replay.burn_in=2",
+                              "replay.sequence_overlap=6", "learner.batch_size=16"});
+  Trainer trainer(config, 1);
+  std::mt19937_64 rng(2);
+  std::vector<double> priorities;
+  UpdateStats first, last;
+  for (int i = 0; i < 400; ++i) {
+    const auto stats = trainer.Update(BanditBatch(config, &rng), &priorities);
+    if (i == 0) first = stats;
+    last = stats;
+  }
+  EXPECT_LT(last.loss, 0.1 * first.loss);
+  EXPECT_EQ(priorities.size(), static_cast<size_t>(config.learner().batch_size()));
+  const auto batch = BanditBatch(config, &rng);
+  const std::vector<float> q = trainer.QValues(batch[0].sequence.observations, 5);
+  // From step 2 on: training only ever saw states after a 2-step burn-in, never the zero state.
+  for (int t = 2; t < 5; ++t) {
+    EXPECT_NEAR(q[t * 5 + 0], 1.0, 0.15);
+    for (int a = 1; a < 5; ++a) EXPECT_NEAR(q[t * 5 + a], 0.0, 0.15);
+  }
+}
+
+TEST(Trainer, CheckpointRestoresQValuesBitForBit) {
+  const auto config = Config();
+  Trainer trainer(config, 1);
+  std::mt19937_64 rng(3);
+  std::vector<double> priorities;
+  for (int i = 0; i < 3; ++i) trainer.Update(BanditBatch(config, &rng), &priorities);
+  const auto path = (std::filesystem::temp_directory_path() / "lsnav_trainer.ckpt").string();
+  std::string error;
+  ASSERT_TRUE(trainer.Save(path, &error)) << error;
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+
+  Trainer restored(config, 99);
+  const auto probe = BanditBatch(config, &rng)[0].sequence.observations;
+  EXPECT_NE(restored.QValues(probe, 10), trainer.QValues(probe, 10));
+  ASSERT_TRUE(restored.Load(path, &error)) << error;
+  EXPECT_EQ(restored.QValues(probe, 10), trainer.QValues(probe, 10));
+  EXPECT_EQ(restored.updates(), 3);
+  // The optimiser state came back too: the next update is the same on both.
+  const auto batch = BanditBatch(config, &rng);
+  trainer.Update(batch, &priorities);
+  restored.Update(batch, &priorities);
+  EXPECT_EQ(restored.OnlineWeights(), trainer.OnlineWeights());
+}
+
+TEST(Trainer, CorruptOrMismatchedCheckpointIsAClearError) {
+  const auto config = Config();
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto garbage = (dir / "lsnav_garbage.ckpt").string();
+  std::ofstream(garbage) << "not a checkpoint";
+  Trainer trainer(config, 1);
+  std::string error;
+  EXPECT_FALSE(trainer.Load(garbage, &error));
+  EXPECT_EQ(error.rfind(garbage + ": not a readable lsnav checkpoint", 0), 0u) << error;
+  EXPECT_FALSE(trainer.Load((dir / "lsnav_missing.ckpt").string(), &error));
+
+  const auto good = (dir / "lsnav_small.ckpt").string();
+  Trainer small(Config({"network.lstm_hidden_size=16"}), 1);
+  ASSERT_TRUE(small.Save(good, &error)) << error;
+  EXPECT_FALSE(trainer.Load(good, &error));
+  EXPECT_NE(error.find("checkpoint is for another network layout"), std::string::npos) << error;
+
+  // A truncated file (a crash mid-write without the rename) is rejected too.
+  std::filesystem::resize_file(good, std::filesystem::file_size(good) / 2);
+  EXPECT_FALSE(small.Load(good, &error));
+}
+
+}  // namespace
+}  // namespace lsnav::learner
