@@ -45,6 +45,12 @@ target_link_libraries(lsnav_env PUBLIC lsnav_slam lsnav_sim lsnav_common)
 
 lsnav_add_test(env_test SOURCES env/nav_env_test.cc LIBS lsnav_env)
 
+# The actor side of training: the Eigen policy stepping environments into sequences.
+add_library(lsnav_actor STATIC
+  actor/env_runner.cc
+  actor/exploration.cc)
+target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common)
+
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc
           sim/pose_sampler_test.cc sim/ray_caster_test.cc sim/svg_renderer_test.cc

@@ -7,6 +7,7 @@
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
 #include "common/cli/command_line.h"
+#include "learner/learner_benchmark.h"
 #include "common/cli/json_output.h"
 
 namespace lsnav::cli {
@@ -96,6 +97,33 @@ int RunEnv(const EnvFlags& flags) {
   return 0;
 }
 
+struct LearnerFlags {
+  common::ConfigFlags config;
+  bool json = false;
+  int updates = 50;
+};
+
+int RunLearner(const LearnerFlags& flags) {
+  proto::ExperimentConfig config;
+  std::string error;
+  if (!flags.config.Load(&config, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  const proto::LearnerBenchmark r = learner::RunLearnerBenchmark(config, flags.updates);
+  if (flags.json) {
+    std::printf("%s\n", common::ToJson(r).c_str());
+    return 0;
+  }
+  std::printf("batch %d x %d steps (%d burn-in), %d torch thread(s), medians of %d updates\n", r.batch_size(),
+              r.sequence_length(), r.burn_in(), r.torch_threads(), r.updates());
+  std::printf("  full update %8.2f ms   bare update %8.2f ms   overhead x%.3f\n", r.update_ms(), r.bare_update_ms(),
+              r.overhead_ratio());
+  std::printf("  trained steps/s %8.0f\n  inference, batch 1: Eigen %.1f us, libtorch %.1f us\n",
+              r.trained_steps_per_s(), r.inference_us_eigen(), r.inference_us_torch());
+  return 0;
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App* app, int* exit_code) {
@@ -126,6 +154,13 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   env_cmd->add_flag("--json", env->json, "print one JSON object");
   env_cmd->add_option("--steps", env->steps, "env steps timed")->check(CLI::PositiveNumber)->capture_default_str();
   env_cmd->callback([env, exit_code] { *exit_code = RunEnv(*env); });
+
+  auto learner_flags = std::make_shared<LearnerFlags>();
+  CLI::App* learner_cmd = bench->add_subcommand("learner", "learner updates and batch-1 inference");
+  learner_flags->config.AddTo(learner_cmd);
+  learner_cmd->add_flag("--json", learner_flags->json, "print one JSON object");
+  learner_cmd->add_option("--updates", learner_flags->updates, "updates timed")->check(CLI::PositiveNumber)->capture_default_str();
+  learner_cmd->callback([learner_flags, exit_code] { *exit_code = RunLearner(*learner_flags); });
 }
 
 }  // namespace lsnav::cli

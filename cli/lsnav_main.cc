@@ -9,6 +9,7 @@
 #include "cli/locdemo_command.h"
 #include "cli/render_command.h"
 #include "cli/rollout_command.h"
+#include "cli/train_command.h"
 #include "common/cli/command_line.h"
 #include "common/logging/process_logger.h"
 
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
       [&log_level] { lsnav::common::InitProcessLogger("lsnav", log_level); });
 
   int exit_code = 0;
+  lsnav::cli::AddTrainCommand(&app, &exit_code);
   lsnav::cli::AddConfigCommand(&app, &exit_code);
   lsnav::cli::AddRenderCommand(&app, &exit_code);
   lsnav::cli::AddRolloutCommand(&app, &exit_code);

@@ -2,6 +2,7 @@
 find_package(Torch REQUIRED)
 
 add_library(lsnav_learner STATIC
+  learner_benchmark.cc
   n_step.cc
   q_network.cc
   replay/rate_limiter.cc

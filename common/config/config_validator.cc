@@ -144,6 +144,7 @@ void ValidateNetwork(const proto::ExperimentConfig& c, const Rules& r) {
   for (int i = 0; i < o.dense_units_size(); ++i) {
     r.AtLeast(fmt::format("dense_units[{}]", i), o.dense_units(i), 1);
   }
+  if (o.dueling()) r.Fail("dueling", "dueling heads are not implemented yet, must be false");
   const int actions = c.env().actions().angular_velocities_size();
   r.Check(o.num_actions() == actions, "num_actions",
           fmt::format("must equal the number of env.actions.angular_velocities ({})", actions),

@@ -76,6 +76,7 @@ TEST(ConfigValidator, RangesAndEnums) {
   EXPECT_EQ(OnlyError(config), "localisation.pose_source: must be set");
 
   config = PaperConfig();
+  config.mutable_replay()->set_sequence_length(40);
   config.mutable_replay()->set_burn_in(40);
   const auto errors = ValidateExperimentConfig(config);
   ASSERT_FALSE(errors.empty());

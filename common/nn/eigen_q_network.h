@@ -35,13 +35,15 @@ class EigenQNetwork {
   bool recurrent_;
   int input_size_;
   int hidden_;
-  RowMatrix w_ih_, w_hh_;
+  RowMatrix w_lstm_;        // [weight_ih | weight_hh]: one product with [x; h]
   Eigen::VectorXf b_lstm_;  // bias_ih + bias_hh
   std::vector<RowMatrix> dense_w_;
   std::vector<Eigen::VectorXf> dense_b_;
   RowMatrix out_w_;
   Eigen::VectorXf out_b_;
-  mutable Eigen::VectorXf gates_, activation_;  // scratch
+  // Scratch, so that Forward() allocates nothing.
+  mutable Eigen::VectorXf input_, gates_;
+  mutable std::vector<Eigen::VectorXf> activations_;
 };
 
 }  // namespace lsnav::common

@@ -1,0 +1,66 @@
+#include "cli/train_command.h"
+
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "cli/inprocess_training.h"
+#include "common/cli/command_line.h"
+#include "common/cli/json_output.h"
+
+namespace lsnav::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void OnSignal(int) { g_stop = true; }
+
+struct TrainFlags {
+  common::ConfigFlags config;
+  bool inprocess = false;
+  std::string map;
+  std::string out = "runs/latest";
+  TrainingBudget budget;
+};
+
+int Run(const TrainFlags& flags) {
+  proto::ExperimentConfig config;
+  std::string error;
+  if (!flags.config.Load(&config, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  if (!flags.map.empty()) config.mutable_simulator()->set_map(flags.map);
+  if (!flags.inprocess) {
+    std::fprintf(stderr, "lsnav train: only --inprocess is available so far (distributed training is issue 7)\n");
+    return 2;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  proto::TrainingSummary summary;
+  if (!RunInProcessTraining(config, flags.budget, flags.out, g_stop, &summary, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  std::printf("%s\n", common::ToJson(summary).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App* app, int* exit_code) {
+  auto flags = std::make_shared<TrainFlags>();
+  CLI::App* cmd = app->add_subcommand("train", "train the LSTM-DQN; writes a run directory");
+  flags->config.AddTo(cmd);
+  cmd->add_flag("--inprocess", flags->inprocess, "step environments in this process, without DDS");
+  cmd->add_option("--map", flags->map, "map (sets simulator.map)");
+  cmd->add_option("--out", flags->out, "run directory")->capture_default_str();
+  cmd->add_option("--minutes", flags->budget.minutes, "wall-clock budget")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--updates", flags->budget.max_updates, "stop after this many learner updates (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--target-success", flags->budget.target_success_rate,
+                  "stop once the last-100 success rate reaches this")->check(CLI::Range(0.0, 1.0));
+  cmd->callback([flags, exit_code] { *exit_code = Run(*flags); });
+}
+
+}  // namespace lsnav::cli

@@ -1,0 +1,54 @@
+// `lsnav train --inprocess` end to end on a small budget: it trains, writes its run
+// directory, and the summary's rates come from the per-episode records.
+#include <gtest/gtest.h>
+#include <google/protobuf/util/json_util.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lsnav/proto/episode.pb.h"
+#include "tests/run_process.h"
+
+namespace {
+
+using lsnav::tests::Execute;
+
+TEST(TrainInProcess, WritesARunDirectory) {
+  const std::string out = ::testing::TempDir() + "lsnav_train_run";
+  std::filesystem::remove_all(out);
+  const auto run = Execute(std::string(LSNAV_BIN) + " train --inprocess --map open_room --updates 30 --minutes 2 --out " +
+                           out + " --set replay.min_size_to_sample=50");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  for (const char* file : {"config.textproto", "episodes.jsonl", "progress.csv", "checkpoint.pt", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
+  }
+  std::stringstream text;
+  text << std::ifstream(out + "/summary.json").rdbuf();
+  lsnav::proto::TrainingSummary summary;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(text.str(), &summary).ok()) << text.str();
+  EXPECT_GE(summary.updates(), 30);
+  EXPECT_GT(summary.env_steps(), 0);
+  // Recount the last 100 episodes' successes from the records.
+  std::ifstream records(out + "/episodes.jsonl");
+  std::vector<int> outcomes;
+  for (std::string line; std::getline(records, line);) {
+    lsnav::proto::EpisodeRecord record;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(line, &record).ok()) << line;
+    outcomes.push_back(record.outcome());
+  }
+  ASSERT_EQ(static_cast<int64_t>(outcomes.size()), summary.episodes());
+  const size_t from = outcomes.size() > 100 ? outcomes.size() - 100 : 0;
+  int successes = 0;
+  for (size_t i = from; i < outcomes.size(); ++i) successes += outcomes[i] == lsnav::proto::SUCCESS;
+  EXPECT_DOUBLE_EQ(summary.success_rate_last_100(),
+                   outcomes.empty() ? 0.0 : static_cast<double>(successes) / (outcomes.size() - from));
+}
+
+TEST(TrainInProcess, DistributedModeIsNotClaimedYet) {
+  const auto run = Execute(std::string(LSNAV_BIN) + " train --minutes 1");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(lsnav::tests::CountLines(run.out), 1) << run.out;
+}
+
+}  // namespace
