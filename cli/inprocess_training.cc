@@ -16,6 +16,7 @@
 #include "actors/sim/trajectory_file.h"
 #include "cli/output_file.h"
 #include "common/cli/json_output.h"
+#include "common/plot/line_chart.h"
 #include "learner/replay/recurrent_replay.h"
 #include "learner/trainer.h"
 
@@ -111,6 +112,7 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const TrainingB
   const auto start = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   double seconds_to_90 = -1;
+  std::vector<double> curve_seconds, curve_success, curve_lost;
 
   std::vector<double> epsilons;
   for (int i = 0; i < config.actor().num_envs(); ++i) {
@@ -174,6 +176,9 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const TrainingB
                    epsilons.front(), epsilons.back(), replay.size());
       progress << now << ',' << outcomes.episodes() << ',' << env_steps << ',' << updates << ',' << success << ','
                << outcomes.Rate(proto::LOST) << std::endl;
+      curve_seconds.push_back(now);
+      curve_success.push_back(success);
+      curve_lost.push_back(outcomes.Rate(proto::LOST));
     }
     if (now >= budget.minutes * 60) break;
     if (budget.max_updates > 0 && updates >= budget.max_updates) break;
@@ -219,6 +224,14 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const TrainingB
   summary->set_seconds_to_90_percent(seconds_to_90);
   summary->set_best_success_rate_last_100(best);
   summary->set_weights_version_final(trainer.updates());
+  common::LineChart curve("rate over the last 100 episodes", "seconds");
+  curve.AddSeries("success", curve_seconds, curve_success, "#2e9e44");
+  curve.AddSeries("lost", curve_seconds, curve_lost, "#d62728");
+  curve.AddHorizontal("90%", 0.9, "#000000");
+  if (!WriteFileAtomically(out_dir + "/curve.svg",
+                           common::StackCharts({&curve}, "lsnav train --inprocess on " + map->map().name()), error)) {
+    return false;
+  }
   return WriteFileAtomically(out_dir + "/summary.json", common::ToJson(*summary) + "\n", error);
 }
 
