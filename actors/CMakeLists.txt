@@ -24,6 +24,7 @@ add_library(lsnav_slam STATIC
   slam/pose_covariance.cc
   slam/scan_matcher.cc
   slam/scanmatch_benchmark.cc
+  slam/scripted_robot.cc
   slam/threshold_calibration.cc
   slam/waypoint_driver.cc)
 target_link_libraries(lsnav_slam PUBLIC lsnav_sim lsnav_common Eigen3::Eigen)

@@ -11,6 +11,7 @@
 #include "actors/sim/map_loader.h"
 #include "actors/sim/world.h"
 #include "actors/slam/localiser.h"
+#include "actors/slam/scripted_robot.h"
 #include "actors/slam/waypoint_driver.h"
 #include "common/plot/line_chart.h"
 
@@ -122,20 +123,15 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
   std::mt19937_64 jitter_rng(seed + 3);
   std::uniform_real_distribution<double> jitter(-0.025, 0.025);
   const common::Pose2 spawn{start.x() + jitter(jitter_rng), start.y() - kLoopRadius + jitter(jitter_rng), 0.0};
-  world.Reset(spawn);
-  std::vector<float> scan, clean;
+  ScriptedRobot robot(&world, &lidar, &localiser);
+  robot.Start(spawn);
+  std::vector<float> clean;
   std::vector<int> ids;
-  lidar.Scan(spawn, &scan);
-  localiser.Reset(spawn, scan);
   run->steps.clear();
-  while (!driver.done() && !world.collided() && static_cast<int>(run->steps.size()) < kMaxSteps) {
-    double v, w;
-    driver.Command(world.pose(), &v, &w);
-    if (!world.SetCommand(v, w, error)) return false;
-    world.Advance();
-    const common::Pose2 truth = world.pose();
-    lidar.Scan(truth, &scan);
-    const LocalisationEstimate estimate = localiser.Update(scan, truth);
+  while (!driver.done() && !robot.collided() && static_cast<int>(run->steps.size()) < kMaxSteps) {
+    LocalisationEstimate estimate;
+    if (!robot.Step(&driver, &estimate, error)) return false;
+    const common::Pose2 truth = robot.truth();
     lidar.ScanNoiseFree(truth, &clean, &ids);
     LocDemoStep step;
     step.truth = truth;

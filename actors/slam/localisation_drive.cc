@@ -7,6 +7,7 @@
 #include "actors/sim/map_loader.h"
 #include "actors/sim/pose_sampler.h"
 #include "actors/sim/world.h"
+#include "actors/slam/scripted_robot.h"
 #include "actors/slam/waypoint_driver.h"
 
 namespace lsnav::actors::slam {
@@ -31,7 +32,7 @@ bool DriveLocalisation(const proto::ExperimentConfig& config, const std::string&
   sim::Lidar lidar(config.lidar(), geometry, seed);
   Localiser localiser(config.localisation(), config.lidar(), seed + 1);
   std::mt19937_64 rng(seed + 2);
-  std::vector<float> scan;
+  ScriptedRobot robot(&world, &lidar, &localiser);
   for (int t = 0; t < trajectories; ++t) {
     common::Pose2 start;
     Eigen::Vector2d goal;
@@ -51,17 +52,11 @@ bool DriveLocalisation(const proto::ExperimentConfig& config, const std::string&
     waypoints.push_back(cells.back());
     WaypointDriver driver(waypoints, config.env().actions().linear_velocity(),
                           config.robot().max_angular_velocity() / 2, kTurnNoise, rng());
-    world.Reset(start);
-    lidar.Scan(start, &scan);
-    localiser.Reset(start, scan);
-    for (int step = 0; step < max_steps && !driver.done() && !world.collided(); ++step) {
-      double v, w;
-      driver.Command(world.pose(), &v, &w);
-      if (!world.SetCommand(v, w, error)) return false;
-      world.Advance();
-      const common::Pose2 truth = world.pose();
-      lidar.Scan(truth, &scan);
-      const LocalisationEstimate estimate = localiser.Update(scan, truth);
+    robot.Start(start);
+    for (int step = 0; step < max_steps && !driver.done() && !robot.collided(); ++step) {
+      LocalisationEstimate estimate;
+      if (!robot.Step(&driver, &estimate, error)) return false;
+      const common::Pose2 truth = robot.truth();
       visit(geometry, {truth, &estimate, &localiser, t});
       if ((estimate.pose.position() - truth.position()).norm() > give_up_error_m) break;
     }
