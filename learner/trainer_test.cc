@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/temp_path.h"
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -73,7 +75,7 @@ TEST(Trainer, CheckpointRestoresQValuesBitForBit) {
   std::mt19937_64 rng(3);
   std::vector<double> priorities;
   for (int i = 0; i < 3; ++i) trainer.Update(BanditBatch(config, &rng), &priorities);
-  const auto path = (std::filesystem::temp_directory_path() / "lsnav_trainer.ckpt").string();
+  const auto path = tests::TempPath("trainer.ckpt");
   std::string error;
   ASSERT_TRUE(trainer.Save(path, &error)) << error;
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
@@ -93,16 +95,15 @@ TEST(Trainer, CheckpointRestoresQValuesBitForBit) {
 
 TEST(Trainer, CorruptOrMismatchedCheckpointIsAClearError) {
   const auto config = Config();
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto garbage = (dir / "lsnav_garbage.ckpt").string();
+  const auto garbage = tests::TempPath("garbage.ckpt");
   std::ofstream(garbage) << "not a checkpoint";
   Trainer trainer(config, 1);
   std::string error;
   EXPECT_FALSE(trainer.Load(garbage, &error));
   EXPECT_EQ(error.rfind(garbage + ": not a readable lsnav checkpoint", 0), 0u) << error;
-  EXPECT_FALSE(trainer.Load((dir / "lsnav_missing.ckpt").string(), &error));
+  EXPECT_FALSE(trainer.Load(tests::TempPath("missing.ckpt"), &error));
 
-  const auto good = (dir / "lsnav_small.ckpt").string();
+  const auto good = tests::TempPath("small.ckpt");
   Trainer small(Config({"network.lstm_hidden_size=16"}), 1);
   ASSERT_TRUE(small.Save(good, &error)) << error;
   EXPECT_FALSE(trainer.Load(good, &error));

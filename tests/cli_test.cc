@@ -2,6 +2,8 @@
 // and messages.
 #include <gtest/gtest.h>
 
+#include "tests/temp_path.h"
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -26,9 +28,9 @@ std::string EditedPaperConfig(const std::string& from, const std::string& to,
   const auto at = content.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   content.replace(at, from.size(), to);
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const std::string path = lsnav::tests::TempPath(name);
   std::ofstream(path) << content;
-  return path.string();
+  return path;
 }
 
 const std::string kLsnav = LSNAV_BIN;

@@ -1,6 +1,8 @@
 // Fig. 6 as acceptance: `lsnav locdemo` for seeds 1-3 shows det C warning before the
 // pose error grows, with the shipped config (threshold from `lsnav calibrate`).
 #include <gtest/gtest.h>
+
+#include "tests/temp_path.h"
 #include <google/protobuf/util/json_util.h>
 
 #include <cmath>
@@ -40,7 +42,7 @@ TEST_P(LocDemo, DetCWarnsBeforeTheErrorGrows) {
 INSTANTIATE_TEST_SUITE_P(Seeds, LocDemo, ::testing::Values(1, 2, 3));
 
 TEST(LocDemoOutput, WritesCsvAndSvg) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = lsnav::tests::TempPath("");
   const auto run = Execute(std::string(LSNAV_BIN) + " locdemo --seed 1 --csv " + dir + "ld.csv --svg " + dir + "ld.svg");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   EXPECT_EQ(Execute("xmllint --noout " + dir + "ld.svg").exit_code, 0);

@@ -1,6 +1,8 @@
 // `lsnav render` on every shipped map: the SVG parses as XML and shows every wall.
 #include <gtest/gtest.h>
 
+#include "tests/temp_path.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,7 +24,7 @@ int Count(const std::string& text, const std::string& what) {
 
 TEST(Render, EveryShippedMapRendersAsValidSvgWithItsWalls) {
   for (const std::string& name : lsnav::actors::sim::ShippedMapNames()) {
-    const auto out = std::filesystem::temp_directory_path() / ("lsnav_render_" + name + ".svg");
+    const std::filesystem::path out = lsnav::tests::TempPath("render_" + name + ".svg");
     const auto run = Execute(std::string(LSNAV_BIN) + " render --map " + name + " --out " + out.string());
     ASSERT_EQ(run.exit_code, 0) << run.out;
     const auto lint = Execute("xmllint --noout " + out.string());
@@ -38,12 +40,11 @@ TEST(Render, EveryShippedMapRendersAsValidSvgWithItsWalls) {
 }
 
 TEST(Render, DrawsTrajectoriesFromAFile) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto trajectories = dir / "lsnav_render_traj.jsonl";
+  const std::filesystem::path trajectories = lsnav::tests::TempPath("traj.jsonl");
   std::ofstream(trajectories)
       << R"({"outcome":"SUCCESS","goal":{"x":5,"y":5},"true_poses":[{"x":1,"y":1},{"x":2,"y":2}]})" "\n"
       << R"({"outcome":"LOST","true_poses":[{"x":1,"y":1},{"x":1,"y":3}],"estimated_poses":[{"x":1,"y":1}]})" "\n";
-  const auto out = dir / "lsnav_render_traj.svg";
+  const std::filesystem::path out = lsnav::tests::TempPath("traj.svg");
   const auto run = Execute(std::string(LSNAV_BIN) + " render --map open_room --out " + out.string() +
                            " --trajectories " + trajectories.string());
   ASSERT_EQ(run.exit_code, 0) << run.out;
@@ -55,11 +56,10 @@ TEST(Render, DrawsTrajectoriesFromAFile) {
 }
 
 TEST(Render, BadMapGivesOneLineAndWritesNothing) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto map = dir / "lsnav_render_bad.textproto";
+  const std::filesystem::path map = lsnav::tests::TempPath("bad.textproto");
   std::ofstream(map) << "name: \"bad\"\nbounds { max { x: 5 y: 5 } }\n"
                         "walls { name: \"dot\" segment { a { x: 1 y: 1 } b { x: 1 y: 1 } } }\n";
-  const auto out = dir / "lsnav_render_bad.svg";
+  const std::filesystem::path out = lsnav::tests::TempPath("bad.svg");
   std::filesystem::remove(out);
   const auto run = Execute(std::string(LSNAV_BIN) + " render --map " + map.string() + " --out " + out.string());
   EXPECT_NE(run.exit_code, 0);

@@ -1,6 +1,8 @@
 // `lsnav train --inprocess` end to end on a small budget: it trains, writes its run
 // directory, and the summary's rates come from the per-episode records.
 #include <gtest/gtest.h>
+
+#include "tests/temp_path.h"
 #include <google/protobuf/util/json_util.h>
 
 #include <filesystem>
@@ -15,7 +17,7 @@ namespace {
 using lsnav::tests::Execute;
 
 TEST(TrainInProcess, WritesARunDirectory) {
-  const std::string out = ::testing::TempDir() + "lsnav_train_run";
+  const std::string out = lsnav::tests::TempPath("train_run");
   std::filesystem::remove_all(out);
   const auto run = Execute(std::string(LSNAV_BIN) + " train --inprocess --map open_room --updates 30 --minutes 2 --out " +
                            out + " --set replay.min_size_to_sample=50");

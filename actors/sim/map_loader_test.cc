@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/temp_path.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -16,11 +18,11 @@ constexpr double kRadius = 0.105;
 
 // Writes `text` to a temporary map file and loads it; returns the error ("" on success).
 std::string LoadError(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / "lsnav_bad_map.textproto";
+  const auto path = tests::TempPath("bad_map.textproto");
   std::ofstream(path) << text;
   proto::Map map;
   std::string error;
-  return LoadMap(path.string(), kRadius, &map, &error) ? "" : error;
+  return LoadMap(path, kRadius, &map, &error) ? "" : error;
 }
 
 const std::string kHeader =
@@ -41,7 +43,7 @@ TEST(MapLoader, ValidHeaderLoads) { EXPECT_EQ(LoadError(kHeader), ""); }
 
 TEST(MapLoader, DegenerateSegment) {
   EXPECT_NE(LoadError(kHeader + "walls { name: \"w\" segment { a { x: 2 y: 2 } b { x: 2 y: 2 } } }")
-                .find("lsnav_bad_map.textproto: walls[1] 'w': degenerate segment, both ends at (2, 2)"),
+                .find(": walls[1] 'w': degenerate segment, both ends at (2, 2)"),
             std::string::npos);
 }
 
@@ -104,7 +106,7 @@ TEST(MapLoader, DuplicateScenarioName) {
 }
 
 TEST(MapLoader, SyntaxErrorNamesLine) {
-  EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y 2 } } }").find("lsnav_bad_map.textproto:4:"),
+  EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y 2 } } }").find("bad_map.textproto:4:"),
             std::string::npos);
 }
 

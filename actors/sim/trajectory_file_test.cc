@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/temp_path.h"
+
 #include <filesystem>
 
 namespace lsnav::actors::sim {
 namespace {
 
 TEST(TrajectoryFile, RoundTripsAndReportsBadLines) {
-  const auto path = std::filesystem::temp_directory_path() / "lsnav_traj.jsonl";
+  const std::filesystem::path path = tests::TempPath("traj.jsonl");
   std::filesystem::remove(path);
   {
     TrajectoryWriter writer(path.string());
@@ -33,7 +35,7 @@ TEST(TrajectoryFile, RoundTripsAndReportsBadLines) {
   std::ofstream(path, std::ios::app) << "{\"outcome\": \"NOT_AN_OUTCOME\"}\n";
   read.clear();
   EXPECT_FALSE(ReadTrajectories(path.string(), &read, &error));
-  EXPECT_NE(error.find("lsnav_traj.jsonl:3:"), std::string::npos) << error;
+  EXPECT_NE(error.find(path.string() + ":3:"), std::string::npos) << error;
 }
 
 }  // namespace
