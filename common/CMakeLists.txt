@@ -15,6 +15,15 @@ target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lsnav_common PRIVATE LSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI11 Eigen3::Eigen)
 
+# The Fast DDS layer: participant, QoS and typed channels. Fast DDS types stay inside.
+add_library(lsnav_transport STATIC
+  transport/dds_participant.cc
+  transport/rejections.cc
+  transport/weights_channel.cc)
+target_link_libraries(lsnav_transport PUBLIC lsnav_common PRIVATE lsnav_dds_types fastrtps fastcdr)
+
+lsnav_add_test(transport_test SOURCES transport/weights_channel_test.cc LIBS lsnav_transport)
+
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/text_proto_file_test.cc

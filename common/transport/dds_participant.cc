@@ -1,0 +1,62 @@
+#include "common/transport/dds_participant.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include "common/transport/dds_entities.h"
+
+namespace lsnav::common {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+
+DdsParticipant::DdsParticipant(std::unique_ptr<Entities> entities, std::string experiment_id)
+    : entities_(std::move(entities)), experiment_id_(std::move(experiment_id)) {}
+
+std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOptions& options,
+                                                       const std::string& experiment_id, const std::string& name,
+                                                       std::string* error) {
+  auto* factory = DomainParticipantFactory::get_instance();
+  eprosima::fastdds::dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(name);
+  qos.transport().use_builtin_transports = false;
+  if (options.kind() != proto::UDP_ONLY) {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(static_cast<uint32_t>(options.shm_segment_size_bytes()));
+    qos.transport().user_transports.push_back(shm);
+  }
+  if (options.kind() != proto::SHM_ONLY) {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->sendBufferSize = static_cast<uint32_t>(options.socket_buffer_bytes());
+    udp->receiveBufferSize = static_cast<uint32_t>(options.socket_buffer_bytes());
+    qos.transport().user_transports.push_back(udp);
+  }
+  auto entities = std::make_unique<Entities>();
+  entities->participant = factory->create_participant(options.domain_id(), qos);
+  if (entities->participant == nullptr) {
+    *error = "transport: Fast DDS could not create a participant on domain " + std::to_string(options.domain_id());
+    return nullptr;
+  }
+  eprosima::fastdds::dds::PublisherQos publisher_qos = entities->participant->get_default_publisher_qos();
+  publisher_qos.partition().push_back(experiment_id.c_str());
+  eprosima::fastdds::dds::SubscriberQos subscriber_qos = entities->participant->get_default_subscriber_qos();
+  subscriber_qos.partition().push_back(experiment_id.c_str());
+  entities->publisher = entities->participant->create_publisher(publisher_qos);
+  entities->subscriber = entities->participant->create_subscriber(subscriber_qos);
+  if (entities->publisher == nullptr || entities->subscriber == nullptr) {
+    entities->participant->delete_contained_entities();
+    factory->delete_participant(entities->participant);
+    *error = "transport: Fast DDS could not create the publisher or subscriber";
+    return nullptr;
+  }
+  return std::unique_ptr<DdsParticipant>(new DdsParticipant(std::move(entities), experiment_id));
+}
+
+DdsParticipant::~DdsParticipant() {
+  if (entities_ && entities_->participant != nullptr) {
+    entities_->participant->delete_contained_entities();
+    DomainParticipantFactory::get_instance()->delete_participant(entities_->participant);
+  }
+}
+
+}  // namespace lsnav::common

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::common {
+
+// One process's Fast DDS participant on the experiment's domain, with its publisher and
+// subscriber in the experiment's partition, so two runs on one LAN never mix. It starts
+// from the factory's default participant QoS, so FASTRTPS_DEFAULT_PROFILES_FILE still
+// applies, then sets the transports the options ask for (SHM segment and socket buffers
+// sized for multi-megabyte weight samples). Fast DDS types stay behind this header.
+class DdsParticipant {
+ public:
+  struct Entities;  // Fast DDS objects, for the channels in this folder
+
+  // nullptr and `error` if Fast DDS refuses the participant.
+  static std::unique_ptr<DdsParticipant> Create(const proto::TransportOptions& options,
+                                                const std::string& experiment_id, const std::string& name,
+                                                std::string* error);
+  ~DdsParticipant();
+
+  Entities& entities() { return *entities_; }
+  const std::string& experiment_id() const { return experiment_id_; }
+
+ private:
+  DdsParticipant(std::unique_ptr<Entities> entities, std::string experiment_id);
+  std::unique_ptr<Entities> entities_;
+  std::string experiment_id_;
+};
+
+}  // namespace lsnav::common

@@ -1,0 +1,160 @@
+#include "common/transport/weights_channel.h"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "common/transport/dds_entities.h"
+#include "lsnav/dds/weightsPubSubTypes.h"
+
+namespace lsnav::common {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+constexpr char kTopic[] = "lsnav_weights";
+
+// The participant's weights topic, registering the type on first use.
+dds::Topic* WeightsTopic(dds::DomainParticipant* participant) {
+  if (auto* existing = dynamic_cast<dds::Topic*>(participant->lookup_topicdescription(kTopic))) return existing;
+  dds::TypeSupport type(new lsnav::dds::WeightsPubSubType());
+  type.register_type(participant);
+  return participant->create_topic(kTopic, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+}
+
+template <typename Qos>
+void LatestOnly(Qos* qos) {
+  qos->reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos->durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos->history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos->history().depth = 1;
+}
+
+}  // namespace
+
+struct WeightsPublisher::Impl {
+  dds::DataWriter* writer = nullptr;
+  std::string experiment_id;
+  uint64_t layout_hash = 0;
+};
+
+WeightsPublisher::WeightsPublisher(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+WeightsPublisher::~WeightsPublisher() = default;  // the participant deletes its entities
+
+std::unique_ptr<WeightsPublisher> WeightsPublisher::Create(DdsParticipant* participant, uint64_t layout_hash,
+                                                           std::string* error) {
+  auto& e = participant->entities();
+  dds::Topic* topic = WeightsTopic(e.participant);
+  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
+  LatestOnly(&qos);
+  dds::DataWriter* writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
+  if (writer == nullptr) {
+    *error = "transport: cannot create the weights writer";
+    return nullptr;
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->writer = writer;
+  impl->experiment_id = participant->experiment_id();
+  impl->layout_hash = layout_hash;
+  return std::unique_ptr<WeightsPublisher>(new WeightsPublisher(std::move(impl)));
+}
+
+bool WeightsPublisher::Publish(uint64_t version, const std::vector<float>& weights) {
+  lsnav::dds::Weights sample;
+  sample.experiment_id(impl_->experiment_id);
+  sample.schema_version(kSchemaVersion);
+  sample.version(version);
+  sample.layout_hash(impl_->layout_hash);
+  sample.values(weights);
+  return impl_->writer->write(&sample);
+}
+
+int WeightsPublisher::matched() const {
+  dds::PublicationMatchedStatus status;
+  impl_->writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+struct WeightsSubscriber::Impl : public dds::DataReaderListener {
+  void on_data_available(dds::DataReader* reader) override {
+    lsnav::dds::Weights sample;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (sample.experiment_id() != experiment_id) {
+        rejections.Reject("experiment_id", "'" + sample.experiment_id() + "'");
+      } else if (sample.schema_version() != kSchemaVersion) {
+        rejections.Reject("schema_version", std::to_string(sample.schema_version()));
+      } else if (sample.layout_hash() != layout_hash) {
+        rejections.Reject("layout_hash", std::to_string(sample.layout_hash()));
+      } else if (static_cast<int64_t>(sample.values().size()) != num_floats) {
+        rejections.Reject("shape", std::to_string(sample.values().size()) + " floats");
+      } else if (!std::all_of(sample.values().begin(), sample.values().end(),
+                              [](float v) { return std::isfinite(v); })) {
+        rejections.Reject("non_finite", "version " + std::to_string(sample.version()));
+      } else {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!have || sample.version() > version) {
+          version = sample.version();
+          weights = sample.values();
+          have = true;
+        }
+      }
+    }
+  }
+
+  dds::DataReader* reader = nullptr;
+  std::string experiment_id;
+  uint64_t layout_hash = 0;
+  int64_t num_floats = 0;
+  Rejections rejections{"weights"};
+  std::mutex mutex;
+  bool have = false;
+  uint64_t version = 0;
+  std::vector<float> weights;
+};
+
+WeightsSubscriber::WeightsSubscriber(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+WeightsSubscriber::~WeightsSubscriber() {
+  // The listener must not outlive its reader's callbacks.
+  if (impl_ && impl_->reader) impl_->reader->set_listener(nullptr);
+}
+
+std::unique_ptr<WeightsSubscriber> WeightsSubscriber::Create(DdsParticipant* participant, uint64_t layout_hash,
+                                                             int64_t num_floats, std::string* error) {
+  auto& e = participant->entities();
+  auto impl = std::make_unique<Impl>();
+  impl->experiment_id = participant->experiment_id();
+  impl->layout_hash = layout_hash;
+  impl->num_floats = num_floats;
+  dds::Topic* topic = WeightsTopic(e.participant);
+  dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
+  LatestOnly(&qos);
+  impl->reader = topic ? e.subscriber->create_datareader(topic, qos, impl.get()) : nullptr;
+  if (impl->reader == nullptr) {
+    *error = "transport: cannot create the weights reader";
+    return nullptr;
+  }
+  return std::unique_ptr<WeightsSubscriber>(new WeightsSubscriber(std::move(impl)));
+}
+
+bool WeightsSubscriber::TakeNewer(uint64_t* version, std::vector<float>* weights) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have) return false;
+  if (*version != std::numeric_limits<uint64_t>::max() && impl_->version <= *version) return false;
+  *version = impl_->version;
+  *weights = impl_->weights;
+  return true;
+}
+
+const Rejections& WeightsSubscriber::rejections() const { return impl_->rejections; }
+
+}  // namespace lsnav::common

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/transport/dds_participant.h"
+#include "common/transport/rejections.h"
+
+namespace lsnav::common {
+
+// Topic samples carry this; a sample with another is from an incompatible build.
+inline constexpr uint32_t kSchemaVersion = 1;
+
+// Learner -> actors, on "lsnav_weights": RELIABLE + TRANSIENT_LOCAL + KEEP_LAST(1) on both
+// ends, so an actor that joins late, or restarts, gets the newest weights at once and
+// never a backlog of stale ones.
+class WeightsPublisher {
+ public:
+  static std::unique_ptr<WeightsPublisher> Create(DdsParticipant* participant, uint64_t layout_hash,
+                                                  std::string* error);
+  ~WeightsPublisher();
+  bool Publish(uint64_t version, const std::vector<float>& weights);
+  // Readers currently matched.
+  int matched() const;
+
+ private:
+  struct Impl;
+  explicit WeightsPublisher(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// The actor's end: keeps the newest valid weights. A sample from another experiment, with
+// another schema or layout, the wrong size or a non-finite value is rejected and counted.
+class WeightsSubscriber {
+ public:
+  static std::unique_ptr<WeightsSubscriber> Create(DdsParticipant* participant, uint64_t layout_hash,
+                                                   int64_t num_floats, std::string* error);
+  ~WeightsSubscriber();
+  // Copies out the newest weights if their version is above `*version` (or if
+  // `*version` is UINT64_MAX, any). Thread-safe.
+  bool TakeNewer(uint64_t* version, std::vector<float>* weights);
+  const Rejections& rejections() const;
+
+ private:
+  struct Impl;
+  explicit WeightsSubscriber(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lsnav::common

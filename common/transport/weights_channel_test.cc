@@ -1,0 +1,113 @@
+// Over real Fast DDS, shared memory only (nothing leaves this host), on a domain of its own.
+#include "common/transport/weights_channel.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace lsnav::common {
+namespace {
+
+proto::TransportOptions ShmOnly() {
+  proto::TransportOptions o;
+  o.set_domain_id(150 + getpid() % 80);  // parallel test processes never share a domain
+  o.set_kind(proto::SHM_ONLY);
+  o.set_shm_segment_size_bytes(8 << 20);
+  o.set_socket_buffer_bytes(4 << 20);
+  return o;
+}
+
+template <typename Condition>
+bool WaitFor(Condition condition, double seconds = 5.0) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// This process's experiment: parallel test processes neither share a domain nor a partition.
+const std::string kExperiment = "exp" + std::to_string(getpid());
+constexpr uint64_t kHash = 1234;
+constexpr uint64_t kAny = std::numeric_limits<uint64_t>::max();
+
+TEST(WeightsChannel, LateJoinerGetsTheNewestWeightsAtOnce) {
+  std::string error;
+  auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+  ASSERT_NE(learner, nullptr) << error;
+  auto publisher = WeightsPublisher::Create(learner.get(), kHash, &error);
+  ASSERT_NE(publisher, nullptr) << error;
+  const std::vector<float> v1(129541, 0.5f), v2(129541, 0.25f);
+  ASSERT_TRUE(publisher->Publish(1, v1));
+  ASSERT_TRUE(publisher->Publish(2, v2));
+
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  ASSERT_NE(actor, nullptr) << error;
+  auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 129541, &error);
+  ASSERT_NE(subscriber, nullptr) << error;
+  uint64_t version = kAny;
+  std::vector<float> weights;
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&version, &weights); }));
+  EXPECT_EQ(version, 2u);  // keep-last 1: only the newest, never the stale v1
+  EXPECT_EQ(weights, v2);
+
+  ASSERT_TRUE(publisher->Publish(3, v1));
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&version, &weights); }));
+  EXPECT_EQ(version, 3u);
+  EXPECT_FALSE(subscriber->TakeNewer(&version, &weights));  // nothing newer yet
+}
+
+TEST(WeightsChannel, BadSamplesAreCountedAndDropped) {
+  std::string error;
+  auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  ASSERT_NE(learner, nullptr) << error;
+  ASSERT_NE(actor, nullptr) << error;
+  auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 4, &error);
+  auto right = WeightsPublisher::Create(learner.get(), kHash, &error);
+  auto wrong_layout = WeightsPublisher::Create(learner.get(), kHash + 1, &error);
+  ASSERT_NE(subscriber, nullptr);
+  ASSERT_TRUE(WaitFor([&] { return right->matched() > 0 && wrong_layout->matched() > 0; }));
+  // One at a time: with keep-last 1 a newer sample may replace one not yet read,
+  // which is what weights want but would hide a rejection from this count.
+  ASSERT_TRUE(wrong_layout->Publish(7, {1, 2, 3, 4}));
+  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 1; }));
+  ASSERT_TRUE(right->Publish(8, {1, 2, 3}));  // wrong shape
+  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 2; }));
+  ASSERT_TRUE(right->Publish(9, {1, 2, std::nanf(""), 4}));
+  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 3; }));
+  uint64_t version = kAny;
+  std::vector<float> weights;
+  EXPECT_FALSE(subscriber->TakeNewer(&version, &weights));  // nothing trusted so far
+  ASSERT_TRUE(right->Publish(10, {1, 2, 3, 4}));
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&version, &weights); }));
+  EXPECT_EQ(version, 10u);
+  const auto counts = subscriber->rejections().counts();
+  EXPECT_EQ(counts.at("layout_hash"), 1);
+  EXPECT_EQ(counts.at("shape"), 1);
+  EXPECT_EQ(counts.at("non_finite"), 1);
+}
+
+TEST(WeightsChannel, ExperimentsAreIsolated) {
+  std::string error;
+  auto other = DdsParticipant::Create(ShmOnly(), kExperiment + "-other", "learner", &error);
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  ASSERT_NE(other, nullptr) << error;
+  ASSERT_NE(actor, nullptr) << error;
+  auto foreign = WeightsPublisher::Create(other.get(), kHash, &error);
+  auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 2, &error);
+  ASSERT_TRUE(foreign->Publish(1, {1, 2}));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(foreign->matched(), 0);  // another partition: never matched
+  uint64_t version = kAny;
+  std::vector<float> weights;
+  EXPECT_FALSE(subscriber->TakeNewer(&version, &weights));
+}
+
+}  // namespace
+}  // namespace lsnav::common
