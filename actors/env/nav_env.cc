@@ -106,7 +106,8 @@ const EnvStep& NavEnv::Step(int action) {
   const auto& env = config_.env();
   const double w = env.actions().angular_velocities(std::clamp(action, 0, num_actions() - 1));
   std::string unused;
-  world_.SetCommand(env.actions().linear_velocity(), w, &unused);  // validated against limits
+  // Cannot fail: the config check keeps every action within the robot's limits.
+  world_.SetCommand(env.actions().linear_velocity(), w, &unused);
 
   const bool ground_truth = config_.localisation().pose_source() == proto::GROUND_TRUTH;
   double step_log10_det = -std::numeric_limits<double>::infinity();
