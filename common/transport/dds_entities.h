@@ -4,6 +4,8 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "common/transport/dds_participant.h"
 
@@ -14,5 +16,17 @@ struct DdsParticipant::Entities {
   eprosima::fastdds::dds::Publisher* publisher = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber = nullptr;
 };
+
+// The participant's topic `name` of the generated type PubSubType, registering the type
+// on first use (a writer and a reader in one participant share it). nullptr on failure.
+template <typename PubSubType>
+eprosima::fastdds::dds::Topic* FindOrCreateTopic(eprosima::fastdds::dds::DomainParticipant* participant,
+                                                 const char* name) {
+  namespace dds = eprosima::fastdds::dds;
+  if (auto* existing = dynamic_cast<dds::Topic*>(participant->lookup_topicdescription(name))) return existing;
+  dds::TypeSupport type(new PubSubType());
+  type.register_type(participant);
+  return participant->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+}
 
 }  // namespace lsnav::common

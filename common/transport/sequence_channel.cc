@@ -4,8 +4,6 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -23,10 +21,7 @@ constexpr char kTopic[] = "lsnav_sequences";
 constexpr int kMaxQueued = 256;  // samples a writer or reader holds before backpressure
 
 dds::Topic* SequenceTopic(dds::DomainParticipant* participant) {
-  if (auto* existing = dynamic_cast<dds::Topic*>(participant->lookup_topicdescription(kTopic))) return existing;
-  dds::TypeSupport type(new lsnav::dds::SequenceSamplePubSubType());
-  type.register_type(participant);
-  return participant->create_topic(kTopic, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  return FindOrCreateTopic<lsnav::dds::SequenceSamplePubSubType>(participant, kTopic);
 }
 
 template <typename Qos>

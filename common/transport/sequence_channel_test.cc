@@ -2,6 +2,8 @@
 #include "common/transport/sequence_channel.h"
 
 #include <gtest/gtest.h>
+
+#include "common/transport/transport_test_util.h"
 #include <unistd.h>
 
 #include <atomic>
@@ -14,24 +16,8 @@ namespace {
 
 const std::string kExperiment = "seq" + std::to_string(getpid());
 
-proto::TransportOptions ShmOnly() {
-  proto::TransportOptions o;
-  o.set_domain_id(10 + getpid() % 80);
-  o.set_kind(proto::SHM_ONLY);
-  o.set_shm_segment_size_bytes(8 << 20);
-  o.set_socket_buffer_bytes(4 << 20);
-  return o;
-}
+proto::TransportOptions ShmOnly() { return ShmOnlyTransport(10); }
 
-template <typename Condition>
-bool WaitFor(Condition condition, double seconds = 5.0) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
 
 const SequenceShape kShape{20, 74, 128, 99};
 

@@ -4,8 +4,6 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <cmath>
 #include <limits>
@@ -21,12 +19,8 @@ namespace {
 
 constexpr char kTopic[] = "lsnav_weights";
 
-// The participant's weights topic, registering the type on first use.
 dds::Topic* WeightsTopic(dds::DomainParticipant* participant) {
-  if (auto* existing = dynamic_cast<dds::Topic*>(participant->lookup_topicdescription(kTopic))) return existing;
-  dds::TypeSupport type(new lsnav::dds::WeightsPubSubType());
-  type.register_type(participant);
-  return participant->create_topic(kTopic, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  return FindOrCreateTopic<lsnav::dds::WeightsPubSubType>(participant, kTopic);
 }
 
 template <typename Qos>

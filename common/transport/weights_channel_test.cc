@@ -2,6 +2,8 @@
 #include "common/transport/weights_channel.h"
 
 #include <gtest/gtest.h>
+
+#include "common/transport/transport_test_util.h"
 #include <unistd.h>
 
 #include <chrono>
@@ -12,24 +14,8 @@
 namespace lsnav::common {
 namespace {
 
-proto::TransportOptions ShmOnly() {
-  proto::TransportOptions o;
-  o.set_domain_id(150 + getpid() % 80);  // parallel test processes never share a domain
-  o.set_kind(proto::SHM_ONLY);
-  o.set_shm_segment_size_bytes(8 << 20);
-  o.set_socket_buffer_bytes(4 << 20);
-  return o;
-}
+proto::TransportOptions ShmOnly() { return ShmOnlyTransport(150); }
 
-template <typename Condition>
-bool WaitFor(Condition condition, double seconds = 5.0) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
 
 // This process's experiment: parallel test processes neither share a domain nor a partition.
 const std::string kExperiment = "exp" + std::to_string(getpid());
