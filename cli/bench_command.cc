@@ -1,127 +1,89 @@
 #include "cli/bench_command.h"
 
 #include <cstdio>
+#include <functional>
 #include <memory>
+#include <string>
 
 #include "actors/env/env_benchmark.h"
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
 #include "common/cli/command_line.h"
-#include "learner/learner_benchmark.h"
 #include "common/cli/json_output.h"
+#include "learner/learner_benchmark.h"
 
 namespace lsnav::cli {
 namespace {
 
-struct SimFlags {
-  common::ConfigFlags config;
-  bool json = false;
-  int iterations = 20000;
-};
-
-int RunSim(const SimFlags& flags) {
-  proto::ExperimentConfig config;
-  std::string error;
-  proto::SimBenchmark result;
-  if (!flags.config.Load(&config, &error) ||
-      !actors::sim::RunSimBenchmark(config, flags.iterations, &result, &error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return 1;
-  }
-  if (flags.json) {
-    std::printf("%s\n", common::ToJson(result).c_str());
-    return 0;
-  }
-  std::printf("map %s, %d walls, %d control periods, medians on one core\n", result.map().c_str(),
-              result.num_walls(), result.iterations());
-  std::printf("  physics, one control period     %8.2f us\n", result.physics_step_us());
-  std::printf("  raw %d-sample scan (ours)      %8.2f us\n", result.num_samples(), result.scan_us());
-  std::printf("  same scan, b2World::RayCast     %8.2f us  (%.1fx ours)\n", result.box2d_scan_us(),
-              result.box2d_over_own_scan_ratio());
-  std::printf("  control period + scan           %8.2f us  (%.0f steps/s)\n",
-              result.step_and_scan_us(), result.steps_per_s());
-  return 0;
+// One `lsnav bench NAME`: load the config, run `count` iterations, print one JSON object
+// with --json or `print`'s table otherwise. Every benchmark shares this shape.
+template <typename Result>
+void AddBenchmark(CLI::App* bench, int* exit_code, const std::string& name, const std::string& description,
+                  const std::string& count_flag, const std::string& count_help, int count,
+                  std::function<bool(const proto::ExperimentConfig&, int, Result*, std::string*)> run,
+                  std::function<void(const Result&)> print) {
+  struct Flags {
+    common::ConfigFlags config;
+    bool json = false;
+    int count = 0;
+  };
+  auto flags = std::make_shared<Flags>();
+  flags->count = count;
+  CLI::App* cmd = bench->add_subcommand(name, description);
+  flags->config.AddTo(cmd);
+  cmd->add_flag("--json", flags->json, "print one JSON object");
+  cmd->add_option(count_flag, flags->count, count_help)->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->callback([flags, exit_code, run, print] {
+    proto::ExperimentConfig config;
+    std::string error;
+    Result result;
+    if (!flags->config.Load(&config, &error) || !run(config, flags->count, &result, &error)) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      *exit_code = 1;
+      return;
+    }
+    if (flags->json) {
+      std::printf("%s\n", common::ToJson(result).c_str());
+    } else {
+      print(result);
+    }
+    *exit_code = 0;
+  });
 }
 
-struct ScanMatchFlags {
-  common::ConfigFlags config;
-  bool json = false;
-  int scans = 5000;
-};
-
-int RunScanMatch(const ScanMatchFlags& flags) {
-  proto::ExperimentConfig config;
-  std::string error;
-  proto::ScanMatchBenchmark result;
-  if (!flags.config.Load(&config, &error) ||
-      !actors::slam::RunScanMatchBenchmark(config, flags.scans, &result, &error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return 1;
-  }
-  if (flags.json) {
-    std::printf("%s\n", common::ToJson(result).c_str());
-    return 0;
-  }
-  std::printf("map %s, %d raw scans (%d map updates), one core\n", result.map().c_str(), result.scans(),
-              result.map_updates());
-  std::printf("  match, median                 %8.1f us\n", result.match_us());
-  std::printf("  covariance, median            %8.1f us\n", result.covariance_us());
-  std::printf("  map update, median of updates %8.1f us\n", result.update_us());
-  std::printf("  amortised per scan            %8.1f us\n", result.amortised_us());
-  std::printf("  worst scan                    %8.1f us\n", result.worst_us());
-  return 0;
+void PrintSim(const proto::SimBenchmark& r) {
+  std::printf("map %s, %d walls, %d control periods, medians on one core\n", r.map().c_str(), r.num_walls(),
+              r.iterations());
+  std::printf("  physics, one control period     %8.2f us\n", r.physics_step_us());
+  std::printf("  raw %d-sample scan (ours)      %8.2f us\n", r.num_samples(), r.scan_us());
+  std::printf("  same scan, b2World::RayCast     %8.2f us  (%.1fx ours)\n", r.box2d_scan_us(),
+              r.box2d_over_own_scan_ratio());
+  std::printf("  control period + scan           %8.2f us  (%.0f steps/s)\n", r.step_and_scan_us(), r.steps_per_s());
 }
 
-struct EnvFlags {
-  common::ConfigFlags config;
-  bool json = false;
-  int steps = 20000;
-};
-
-int RunEnv(const EnvFlags& flags) {
-  proto::ExperimentConfig config;
-  std::string error;
-  proto::EnvBenchmark result;
-  if (!flags.config.Load(&config, &error) || !actors::env::RunEnvBenchmark(config, flags.steps, &result, &error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return 1;
-  }
-  if (flags.json) {
-    std::printf("%s\n", common::ToJson(result).c_str());
-    return 0;
-  }
-  std::printf("map %s, %d env steps (%d episodes), %d scans per step, one core\n", result.map().c_str(),
-              result.steps(), result.episodes(), result.action_repeat());
-  std::printf("  env steps/s   %8.0f\n  scans/s       %8.0f\n  step, median  %8.1f us\n", result.env_steps_per_s(),
-              result.scans_per_s(), result.step_us());
-  return 0;
+void PrintScanMatch(const proto::ScanMatchBenchmark& r) {
+  std::printf("map %s, %d raw scans (%d map updates), one core\n", r.map().c_str(), r.scans(), r.map_updates());
+  std::printf("  match, median                 %8.1f us\n", r.match_us());
+  std::printf("  covariance, median            %8.1f us\n", r.covariance_us());
+  std::printf("  map update, median of updates %8.1f us\n", r.update_us());
+  std::printf("  amortised per scan            %8.1f us\n", r.amortised_us());
+  std::printf("  worst scan                    %8.1f us\n", r.worst_us());
 }
 
-struct LearnerFlags {
-  common::ConfigFlags config;
-  bool json = false;
-  int updates = 50;
-};
+void PrintEnv(const proto::EnvBenchmark& r) {
+  std::printf("map %s, %d env steps (%d episodes), %d scans per step, one core\n", r.map().c_str(), r.steps(),
+              r.episodes(), r.action_repeat());
+  std::printf("  env steps/s   %8.0f\n  scans/s       %8.0f\n  step, median  %8.1f us\n", r.env_steps_per_s(),
+              r.scans_per_s(), r.step_us());
+}
 
-int RunLearner(const LearnerFlags& flags) {
-  proto::ExperimentConfig config;
-  std::string error;
-  if (!flags.config.Load(&config, &error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return 1;
-  }
-  const proto::LearnerBenchmark r = learner::RunLearnerBenchmark(config, flags.updates);
-  if (flags.json) {
-    std::printf("%s\n", common::ToJson(r).c_str());
-    return 0;
-  }
+void PrintLearner(const proto::LearnerBenchmark& r) {
   std::printf("batch %d x %d steps (%d burn-in), %d torch thread(s), medians of %d updates\n", r.batch_size(),
               r.sequence_length(), r.burn_in(), r.torch_threads(), r.updates());
   std::printf("  full update %8.2f ms   bare update %8.2f ms   overhead x%.3f\n", r.update_ms(), r.bare_update_ms(),
               r.overhead_ratio());
   std::printf("  trained steps/s %8.0f\n  inference, batch 1: Eigen %.1f us, libtorch %.1f us\n",
               r.trained_steps_per_s(), r.inference_us_eigen(), r.inference_us_torch());
-  return 0;
 }
 
 }  // namespace
@@ -129,38 +91,21 @@ int RunLearner(const LearnerFlags& flags) {
 void AddBenchCommand(CLI::App* app, int* exit_code) {
   CLI::App* bench = app->add_subcommand("bench", "benchmarks (one JSON object with --json)");
   bench->require_subcommand(1);
-
-  auto sim = std::make_shared<SimFlags>();
-  CLI::App* sim_cmd = bench->add_subcommand("sim", "physics and lidar: one control period + one raw scan");
-  sim->config.AddTo(sim_cmd);
-  sim_cmd->add_flag("--json", sim->json, "print one JSON object");
-  sim_cmd->add_option("--iterations", sim->iterations, "control periods timed")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sim_cmd->callback([sim, exit_code] { *exit_code = RunSim(*sim); });
-
-  auto scanmatch = std::make_shared<ScanMatchFlags>();
-  CLI::App* scanmatch_cmd = bench->add_subcommand("scanmatch", "localisation per raw scan: match, update, covariance");
-  scanmatch->config.AddTo(scanmatch_cmd);
-  scanmatch_cmd->add_flag("--json", scanmatch->json, "print one JSON object");
-  scanmatch_cmd->add_option("--scans", scanmatch->scans, "scans timed")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  scanmatch_cmd->callback([scanmatch, exit_code] { *exit_code = RunScanMatch(*scanmatch); });
-
-  auto env = std::make_shared<EnvFlags>();
-  CLI::App* env_cmd = bench->add_subcommand("env", "full environment steps: physics, scans, matching, reward");
-  env->config.AddTo(env_cmd);
-  env_cmd->add_flag("--json", env->json, "print one JSON object");
-  env_cmd->add_option("--steps", env->steps, "env steps timed")->check(CLI::PositiveNumber)->capture_default_str();
-  env_cmd->callback([env, exit_code] { *exit_code = RunEnv(*env); });
-
-  auto learner_flags = std::make_shared<LearnerFlags>();
-  CLI::App* learner_cmd = bench->add_subcommand("learner", "learner updates and batch-1 inference");
-  learner_flags->config.AddTo(learner_cmd);
-  learner_cmd->add_flag("--json", learner_flags->json, "print one JSON object");
-  learner_cmd->add_option("--updates", learner_flags->updates, "updates timed")->check(CLI::PositiveNumber)->capture_default_str();
-  learner_cmd->callback([learner_flags, exit_code] { *exit_code = RunLearner(*learner_flags); });
+  AddBenchmark<proto::SimBenchmark>(bench, exit_code, "sim", "physics and lidar: one control period + one raw scan",
+                                    "--iterations", "control periods timed", 20000,
+                                    actors::sim::RunSimBenchmark, PrintSim);
+  AddBenchmark<proto::ScanMatchBenchmark>(bench, exit_code, "scanmatch",
+                                          "localisation per raw scan: match, update, covariance", "--scans",
+                                          "scans timed", 5000, actors::slam::RunScanMatchBenchmark, PrintScanMatch);
+  AddBenchmark<proto::EnvBenchmark>(bench, exit_code, "env", "full environment steps: physics, scans, matching, reward",
+                                    "--steps", "env steps timed", 20000, actors::env::RunEnvBenchmark, PrintEnv);
+  AddBenchmark<proto::LearnerBenchmark>(
+      bench, exit_code, "learner", "learner updates and batch-1 inference", "--updates", "updates timed", 50,
+      [](const proto::ExperimentConfig& config, int updates, proto::LearnerBenchmark* r, std::string*) {
+        *r = learner::RunLearnerBenchmark(config, updates);
+        return true;
+      },
+      PrintLearner);
 }
 
 }  // namespace lsnav::cli
