@@ -18,12 +18,15 @@ target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI1
 # The Fast DDS layer: participant, QoS and typed channels. Fast DDS types stay inside.
 add_library(lsnav_transport STATIC
   transport/dds_participant.cc
+  transport/episode_stats_channel.cc
   transport/rejections.cc
   transport/sequence_channel.cc
   transport/weights_channel.cc)
 target_link_libraries(lsnav_transport PUBLIC lsnav_common PRIVATE lsnav_dds_types fastrtps fastcdr)
 
-lsnav_add_test(transport_test SOURCES transport/sequence_channel_test.cc transport/weights_channel_test.cc
+lsnav_add_test(transport_test
+  SOURCES transport/episode_stats_channel_test.cc transport/sequence_channel_test.cc
+          transport/weights_channel_test.cc
   LIBS lsnav_transport)
 
 lsnav_add_test(common_test

@@ -194,6 +194,7 @@ void ValidateActor(const proto::ActorOptions& o, const Rules& r) {
   r.Positive("weights_timeout_s", o.weights_timeout_s());
   r.Positive("max_publish_rate_hz", o.max_publish_rate_hz());
   r.AtLeast("max_backlog_sequences", o.max_backlog_sequences(), 1);
+  r.Closed("max_in_flight_sequences", o.max_in_flight_sequences(), 1, 1024);
 }
 
 void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
@@ -205,6 +206,10 @@ void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
   static const std::regex kHostPort(R"(^[A-Za-z0-9.\-]+:[0-9]{1,5}$)");
   if (!o.discovery_server().empty() && !std::regex_match(o.discovery_server(), kHostPort)) {
     r.Fail("discovery_server", "must be host:port, got '" + o.discovery_server() + "'");
+  }
+  static const std::regex kIpv4(R"(^([0-9]{1,3}\.){3}[0-9]{1,3}$)");
+  for (const std::string& address : o.udp_interfaces()) {
+    if (!std::regex_match(address, kIpv4)) r.Fail("udp_interfaces", "must be IPv4 addresses, got '" + address + "'");
   }
 }
 

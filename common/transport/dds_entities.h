@@ -29,4 +29,16 @@ eprosima::fastdds::dds::Topic* FindOrCreateTopic(eprosima::fastdds::dds::DomainP
   return participant->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
 }
 
+// RELIABLE + KEEP_ALL bounded to `max_samples`: a full history makes write() block (and
+// the reader stop acknowledging) rather than drop anything, so a slow consumer slows the
+// producer. Fast DDS's unbounded default would grow without limit instead.
+template <typename Qos>
+void ReliableKeepAll(Qos* qos, int max_samples) {
+  qos->reliability().kind = eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
+  qos->history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+  qos->resource_limits().max_samples = max_samples;
+  qos->resource_limits().max_instances = 1;
+  qos->resource_limits().max_samples_per_instance = max_samples;
+}
+
 }  // namespace lsnav::common

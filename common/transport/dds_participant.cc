@@ -4,6 +4,9 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <cstdlib>
+#include <random>
+
 #include "common/transport/dds_entities.h"
 
 namespace lsnav::common {
@@ -11,7 +14,8 @@ namespace lsnav::common {
 using eprosima::fastdds::dds::DomainParticipantFactory;
 
 DdsParticipant::DdsParticipant(std::unique_ptr<Entities> entities, std::string experiment_id)
-    : entities_(std::move(entities)), experiment_id_(std::move(experiment_id)) {}
+    : entities_(std::move(entities)), experiment_id_(std::move(experiment_id)),
+      session_((static_cast<uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}()) {}
 
 std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOptions& options,
                                                        const std::string& experiment_id, const std::string& name,
@@ -19,6 +23,11 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
   auto* factory = DomainParticipantFactory::get_instance();
   eprosima::fastdds::dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(name);
+  // A peer that dies without saying goodbye (SIGKILL) is dropped after the lease; the
+  // default 20 s would keep actors writing to a dead learner for that long.
+  qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(4, 0);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(1, 0);
   qos.transport().use_builtin_transports = false;
   if (options.kind() != proto::UDP_ONLY) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
@@ -29,8 +38,13 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->sendBufferSize = static_cast<uint32_t>(options.socket_buffer_bytes());
     udp->receiveBufferSize = static_cast<uint32_t>(options.socket_buffer_bytes());
+    for (const std::string& address : options.udp_interfaces()) udp->interfaceWhiteList.push_back(address);
     qos.transport().user_transports.push_back(udp);
   }
+  // Fast DDS 2.9 turns a simple-discovery participant into a client of the servers named
+  // in ROS_DISCOVERY_SERVER; setting it here keeps the server's GUID convention in Fast
+  // DDS's hands. (Where multicast is blocked, e.g. between some hosts.)
+  if (!options.discovery_server().empty()) setenv("ROS_DISCOVERY_SERVER", options.discovery_server().c_str(), 1);
   auto entities = std::make_unique<Entities>();
   entities->participant = factory->create_participant(options.domain_id(), qos);
   if (entities->participant == nullptr) {

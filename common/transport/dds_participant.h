@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -24,11 +25,15 @@ class DdsParticipant {
 
   Entities& entities() { return *entities_; }
   const std::string& experiment_id() const { return experiment_id_; }
+  // Random per process: stamped on every sample, so a restarted peer is told apart from
+  // the one it replaces (its numbers and versions may start again lower).
+  uint64_t session() const { return session_; }
 
  private:
   DdsParticipant(std::unique_ptr<Entities> entities, std::string experiment_id);
   std::unique_ptr<Entities> entities_;
   std::string experiment_id_;
+  uint64_t session_;
 };
 
 }  // namespace lsnav::common

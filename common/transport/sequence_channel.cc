@@ -10,6 +10,7 @@
 
 #include "common/transport/dds_entities.h"
 #include "common/transport/weights_channel.h"
+#include "lsnav/dds/ingest_progressPubSubTypes.h"
 #include "lsnav/dds/sequencePubSubTypes.h"
 
 namespace lsnav::common {
@@ -17,20 +18,31 @@ namespace dds = eprosima::fastdds::dds;
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
 constexpr char kTopic[] = "lsnav_sequences";
-constexpr int kMaxQueued = 256;  // samples a writer or reader holds before backpressure
+constexpr char kProgressTopic[] = "lsnav_ingest_progress";
+// Credit keeps the learner's reader far below this (actors x max_in_flight); it is only
+// the bound Fast DDS needs for a KEEP_ALL history.
+constexpr int kReaderCapacity = 1 << 16;
+// The learner reports progress at most this often while taking, and at least this often idle.
+constexpr auto kProgressMinPeriod = std::chrono::milliseconds(5);
+constexpr auto kProgressHeartbeat = std::chrono::milliseconds(250);
+constexpr auto kLearnerSilence = std::chrono::seconds(2);
 
 dds::Topic* SequenceTopic(dds::DomainParticipant* participant) {
   return FindOrCreateTopic<lsnav::dds::SequenceSamplePubSubType>(participant, kTopic);
 }
 
+dds::Topic* ProgressTopic(dds::DomainParticipant* participant) {
+  return FindOrCreateTopic<lsnav::dds::IngestProgressPubSubType>(participant, kProgressTopic);
+}
+
+// Progress is a running count, so only the newest matters: KEEP_LAST 1, reliable.
 template <typename Qos>
-void NothingLost(Qos* qos) {
+void NewestProgress(Qos* qos) {
   qos->reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos->history().kind = dds::KEEP_ALL_HISTORY_QOS;
-  qos->resource_limits().max_samples = kMaxQueued;
-  qos->resource_limits().max_instances = 1;
-  qos->resource_limits().max_samples_per_instance = kMaxQueued;
+  qos->history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos->history().depth = 1;
 }
 
 bool AllFinite(const std::vector<float>& v) {
@@ -39,33 +51,94 @@ bool AllFinite(const std::vector<float>& v) {
 
 }  // namespace
 
-struct SequencePublisher::Impl {
+struct SequencePublisher::Impl : public dds::DataReaderListener {
+  // Picks this session's count out of the learner's report.
+  void on_data_available(dds::DataReader* reader) override {
+    lsnav::dds::IngestProgress p;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || p.experiment_id() != experiment_id || p.schema_version() != kSchemaVersion ||
+          p.actor_sessions().size() != p.taken().size()) {
+        continue;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      heard = Clock::now();
+      ever_heard = true;
+      if (p.learner_session() != learner_session) {
+        // A new learner has taken nothing of ours yet; what the old one held is gone.
+        learner_session = p.learner_session();
+        taken_base = sent_at_switch;
+        taken = 0;
+      }
+      for (size_t i = 0; i < p.actor_sessions().size(); ++i) {
+        if (p.actor_sessions()[i] == session) taken = std::max(taken, p.taken()[i]);
+      }
+    }
+  }
+
   dds::DataWriter* writer = nullptr;
+  dds::DataReader* progress = nullptr;
   std::string experiment_id;
   SequenceShape shape;
   uint32_t actor_id = 0;
+  uint64_t session = 0;
+  int max_in_flight = 0;
+  mutable std::mutex mutex;
+  bool ever_heard = false;
+  Clock::time_point heard;
+  uint64_t learner_session = 0;
+  uint64_t taken = 0;           // by the current learner
+  uint64_t taken_base = 0;      // sent before the current learner appeared
+  uint64_t sent_at_switch = 0;  // kept current by Publish, read on a learner switch
 };
 
 SequencePublisher::SequencePublisher(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-SequencePublisher::~SequencePublisher() = default;
+
+SequencePublisher::~SequencePublisher() {
+  if (impl_ && impl_->progress) impl_->progress->set_listener(nullptr);
+}
 
 std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* participant, const SequenceShape& shape,
-                                                             uint32_t actor_id, std::string* error) {
+                                                             uint32_t actor_id, int max_in_flight,
+                                                             std::string* error) {
   auto& e = participant->entities();
-  dds::Topic* topic = SequenceTopic(e.participant);
-  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
-  NothingLost(&qos);
-  dds::DataWriter* writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
-  if (writer == nullptr) {
-    *error = "transport: cannot create the sequence writer";
-    return nullptr;
-  }
   auto impl = std::make_unique<Impl>();
-  impl->writer = writer;
   impl->experiment_id = participant->experiment_id();
   impl->shape = shape;
   impl->actor_id = actor_id;
+  impl->session = participant->session();
+  impl->max_in_flight = max_in_flight;
+  dds::Topic* topic = SequenceTopic(e.participant);
+  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
+  // Credit bounds what is unacknowledged to max_in_flight, so this never blocks.
+  ReliableKeepAll(&qos, std::max(max_in_flight, 1));
+  impl->writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
+  dds::Topic* progress_topic = ProgressTopic(e.participant);
+  dds::DataReaderQos progress_qos = e.subscriber->get_default_datareader_qos();
+  NewestProgress(&progress_qos);
+  impl->progress = progress_topic ? e.subscriber->create_datareader(progress_topic, progress_qos, impl.get()) : nullptr;
+  if (impl->writer == nullptr || impl->progress == nullptr) {
+    *error = "transport: cannot create the sequence writer";
+    return nullptr;
+  }
   return std::unique_ptr<SequencePublisher>(new SequencePublisher(std::move(impl)));
+}
+
+bool SequencePublisher::HasCredit() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->ever_heard) return false;
+  return sent() < impl_->taken_base + impl_->taken + static_cast<uint64_t>(impl_->max_in_flight);
+}
+
+uint64_t SequencePublisher::taken() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->taken_base + impl_->taken;
+}
+
+bool SequencePublisher::LearnerPresent() const {
+  if (matched() == 0) return false;
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->ever_heard && Clock::now() - impl_->heard < kLearnerSilence;
 }
 
 bool SequencePublisher::Publish(const Sequence& s) {
@@ -74,6 +147,7 @@ bool SequencePublisher::Publish(const Sequence& s) {
   sample.schema_version(kSchemaVersion);
   sample.layout_hash(impl_->shape.layout_hash);
   sample.actor_id(impl_->actor_id);
+  sample.session(impl_->session);
   sample.sequence_number(next_number_);
   sample.policy_version(s.policy_version);
   sample.length(s.length);
@@ -88,7 +162,15 @@ bool SequencePublisher::Publish(const Sequence& s) {
   sample.priority(s.priority);
   if (!impl_->writer->write(&sample)) return false;
   ++next_number_;
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->sent_at_switch = sent();
   return true;
+}
+
+bool SequencePublisher::Flush(std::chrono::milliseconds timeout) {
+  const double seconds = std::chrono::duration<double>(timeout).count();
+  return impl_->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds)) ==
+         ReturnCode_t::RETCODE_OK;
 }
 
 int SequencePublisher::matched() const {
@@ -97,86 +179,130 @@ int SequencePublisher::matched() const {
   return status.current_count;
 }
 
-struct SequenceSubscriber::Impl : public dds::DataReaderListener {
-  void on_data_available(dds::DataReader* reader) override {
-    lsnav::dds::SequenceSample s;
-    dds::SampleInfo info;
-    while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) Accept(s);
-    }
-  }
-
-  void Accept(const lsnav::dds::SequenceSample& s) {
+struct SequenceSubscriber::Impl {
+  // Validates `s`; false (and counted) if it must not be trusted.
+  bool Accept(const lsnav::dds::SequenceSample& s) {
     const std::string who = "actor " + std::to_string(s.actor_id()) + " #" + std::to_string(s.sequence_number());
     const size_t length = shape.length, obs = shape.observation_size, hidden = shape.hidden_size;
-    if (s.experiment_id() != experiment_id) return rejections.Reject("experiment_id", who);
-    if (s.schema_version() != kSchemaVersion) return rejections.Reject("schema_version", who);
-    if (s.layout_hash() != shape.layout_hash) return rejections.Reject("layout_hash", who);
+    auto reject = [&](const char* reason) {
+      rejections.Reject(reason, who);
+      return false;
+    };
+    if (s.experiment_id() != experiment_id) return reject("experiment_id");
+    if (s.schema_version() != kSchemaVersion) return reject("schema_version");
+    if (s.layout_hash() != shape.layout_hash) return reject("layout_hash");
     if (s.length() != length || s.observation_size() != obs || s.observations().size() != (length + 1) * obs ||
         s.actions().size() != length || s.rewards().size() != length || s.discounts().size() != length ||
         s.valid().size() != length || s.initial_h().size() != hidden || s.initial_c().size() != hidden) {
-      return rejections.Reject("shape", who);
+      return reject("shape");
     }
     if (!AllFinite(s.observations()) || !AllFinite(s.rewards()) || !AllFinite(s.discounts()) ||
         !AllFinite(s.initial_h()) || !AllFinite(s.initial_c()) || !std::isfinite(s.priority())) {
-      return rejections.Reject("non_finite", who);
+      return reject("non_finite");
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      uint64_t& last = last_number[s.actor_id()];
-      if (s.sequence_number() <= last) return rejections.Reject("duplicate_or_out_of_order", who);
-      last = s.sequence_number();
-      ++received[s.actor_id()];
+    std::lock_guard<std::mutex> lock(mutex);
+    uint64_t& last = last_number[{s.actor_id(), s.session()}];
+    if (s.sequence_number() <= last) return reject("duplicate_or_out_of_order");
+    last = s.sequence_number();
+    ++received[s.actor_id()];
+    return true;
+  }
+
+  static void Convert(lsnav::dds::SequenceSample& s, Sequence* out) {
+    out->length = s.length();
+    out->observation_size = s.observation_size();
+    out->observations = std::move(s.observations());
+    out->actions.assign(s.actions().begin(), s.actions().end());
+    out->rewards = std::move(s.rewards());
+    out->discounts = std::move(s.discounts());
+    out->valid = std::move(s.valid());
+    out->initial_h = std::move(s.initial_h());
+    out->initial_c = std::move(s.initial_c());
+    out->actor_id = s.actor_id();
+    out->policy_version = s.policy_version();
+    out->priority = s.priority();
+  }
+
+  // Tells the actors what has been taken, at most every kProgressMinPeriod, and every
+  // kProgressHeartbeat even when idle, so they know a learner is there.
+  void ReportProgress(bool changed) {
+    const auto now = Clock::now();
+    const auto since = now - reported;
+    if (!(changed && since >= kProgressMinPeriod) && since < kProgressHeartbeat) return;
+    lsnav::dds::IngestProgress p;
+    p.experiment_id(experiment_id);
+    p.schema_version(kSchemaVersion);
+    p.learner_session(learner_session);
+    for (const auto& [session, count] : taken) {
+      p.actor_sessions().push_back(session);
+      p.taken().push_back(count);
     }
-    Sequence out;
-    out.length = s.length();
-    out.observation_size = s.observation_size();
-    out.observations = s.observations();
-    out.actions.assign(s.actions().begin(), s.actions().end());
-    out.rewards = s.rewards();
-    out.discounts = s.discounts();
-    out.valid = s.valid();
-    out.initial_h = s.initial_h();
-    out.initial_c = s.initial_c();
-    out.actor_id = s.actor_id();
-    out.policy_version = s.policy_version();
-    out.priority = s.priority();
-    sink(std::move(out));
+    progress->write(&p);
+    reported = now;
+    unreported = false;
   }
 
   dds::DataReader* reader = nullptr;
+  dds::DataWriter* progress = nullptr;
   std::string experiment_id;
+  uint64_t learner_session = 0;
   SequenceShape shape;
-  Sink sink;
   Rejections rejections{"sequences"};
   mutable std::mutex mutex;
-  std::map<uint32_t, uint64_t> last_number;
+  std::map<std::pair<uint32_t, uint64_t>, uint64_t> last_number;  // (actor, session) -> number
   std::map<uint32_t, int64_t> received;
+  std::map<uint64_t, uint64_t> taken;  // actor session -> samples taken, valid or not
+  Clock::time_point reported;
+  bool unreported = false;
 };
 
 SequenceSubscriber::SequenceSubscriber(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-
-SequenceSubscriber::~SequenceSubscriber() {
-  if (impl_ && impl_->reader) impl_->reader->set_listener(nullptr);
-}
+SequenceSubscriber::~SequenceSubscriber() = default;  // the participant deletes its entities
 
 std::unique_ptr<SequenceSubscriber> SequenceSubscriber::Create(DdsParticipant* participant,
-                                                               const SequenceShape& shape, Sink sink,
-                                                               std::string* error) {
+                                                               const SequenceShape& shape, std::string* error) {
   auto& e = participant->entities();
   auto impl = std::make_unique<Impl>();
   impl->experiment_id = participant->experiment_id();
+  impl->learner_session = participant->session();
   impl->shape = shape;
-  impl->sink = std::move(sink);
   dds::Topic* topic = SequenceTopic(e.participant);
   dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
-  NothingLost(&qos);
-  impl->reader = topic ? e.subscriber->create_datareader(topic, qos, impl.get()) : nullptr;
-  if (impl->reader == nullptr) {
+  ReliableKeepAll(&qos, kReaderCapacity);
+  impl->reader = topic ? e.subscriber->create_datareader(topic, qos) : nullptr;
+  dds::Topic* progress_topic = ProgressTopic(e.participant);
+  dds::DataWriterQos progress_qos = e.publisher->get_default_datawriter_qos();
+  NewestProgress(&progress_qos);
+  impl->progress = progress_topic ? e.publisher->create_datawriter(progress_topic, progress_qos) : nullptr;
+  if (impl->reader == nullptr || impl->progress == nullptr) {
     *error = "transport: cannot create the sequence reader";
     return nullptr;
   }
   return std::unique_ptr<SequenceSubscriber>(new SequenceSubscriber(std::move(impl)));
+}
+
+bool SequenceSubscriber::Take(std::chrono::milliseconds timeout, Sequence* sequence) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  lsnav::dds::SequenceSample s;
+  dds::SampleInfo info;
+  while (true) {
+    while (impl_->reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++impl_->taken[s.session()];  // rejected samples free their credit too
+      impl_->unreported = true;
+      const bool valid = impl_->Accept(s);
+      impl_->ReportProgress(true);
+      if (!valid) continue;
+      Impl::Convert(s, sequence);
+      return true;
+    }
+    impl_->ReportProgress(impl_->unreported);
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::steady_clock::duration::zero()) return false;
+    const auto wait = std::min<Clock::duration>(left, kProgressHeartbeat);
+    impl_->reader->wait_for_unread_message(
+        eprosima::fastrtps::Duration_t(std::chrono::duration<double>(wait).count()));
+  }
 }
 
 const Rejections& SequenceSubscriber::rejections() const { return impl_->rejections; }

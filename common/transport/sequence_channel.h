@@ -1,7 +1,7 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,17 +21,28 @@ struct SequenceShape {
   uint64_t layout_hash = 0;
 };
 
-// Actor -> learner, on "lsnav_sequences": RELIABLE + KEEP_ALL with finite resource
-// limits, so a slow learner means backpressure on write(), never silent loss. Each actor
-// numbers its sequences from 1.
+// Actor -> learner, on "lsnav_sequences": RELIABLE + KEEP_ALL, so nothing is lost.
+// Flow control is by credit: the learner reports on "lsnav_ingest_progress" how many
+// sequences it has taken from this actor, and the actor publishes only while fewer than
+// `max_in_flight` are outstanding. So a slow learner slows the actors, and no history
+// ever fills (a full KEEP_ALL reader stalls its writer for good in Fast DDS 2.9).
+// Each actor process numbers its sequences from 1 within its session.
 class SequencePublisher {
  public:
   static std::unique_ptr<SequencePublisher> Create(DdsParticipant* participant, const SequenceShape& shape,
-                                                   uint32_t actor_id, std::string* error);
+                                                   uint32_t actor_id, int max_in_flight, std::string* error);
   ~SequencePublisher();
-  // Blocks while the writer's history is full (up to the reliability's max blocking time).
+  // True while the learner has granted room for another sequence.
+  bool HasCredit() const;
+  // Writes one sequence; call only with credit. False if Fast DDS refused it.
   bool Publish(const Sequence& sequence);
+  // Waits until every matched reader has acknowledged everything written; false on timeout.
+  bool Flush(std::chrono::milliseconds timeout);
   uint64_t sent() const { return next_number_ - 1; }
+  // Sequences the learner says it has taken from this session.
+  uint64_t taken() const;
+  // A learner is matched and has reported within the last two seconds.
+  bool LearnerPresent() const;
   int matched() const;
 
  private:
@@ -41,15 +52,19 @@ class SequencePublisher {
   uint64_t next_number_ = 1;
 };
 
-// The learner's end: hands each valid sequence to `sink` (on Fast DDS's listener thread)
-// and counts the rest by reason: experiment_id, schema_version, layout_hash, shape,
-// non_finite, duplicate_or_out_of_order.
+// The learner's end. Its ingest thread takes sequences from the reader's history; while
+// it does not (the replay's rate limiter says wait) the bounded history fills and the
+// actors' writes block: backpressure end to end. Invalid samples are dropped and counted
+// by reason: experiment_id, schema_version, layout_hash, shape, non_finite,
+// duplicate_or_out_of_order (per actor session).
 class SequenceSubscriber {
  public:
-  using Sink = std::function<void(Sequence&&)>;
   static std::unique_ptr<SequenceSubscriber> Create(DdsParticipant* participant, const SequenceShape& shape,
-                                                    Sink sink, std::string* error);
+                                                    std::string* error);
   ~SequenceSubscriber();
+  // The next valid sequence, waiting up to `timeout`; false if none came. Reports what
+  // it has taken to the actors (their credit). One thread.
+  bool Take(std::chrono::milliseconds timeout, Sequence* sequence);
   const Rejections& rejections() const;
   // Accepted sequences per actor id.
   std::map<uint32_t, int64_t> received() const;

@@ -2,14 +2,16 @@
 #include "common/transport/sequence_channel.h"
 
 #include <gtest/gtest.h>
-
-#include "common/transport/transport_test_util.h"
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <thread>
+#include <vector>
+
+#include "common/transport/transport_test_util.h"
 
 namespace lsnav::common {
 namespace {
@@ -17,7 +19,6 @@ namespace {
 const std::string kExperiment = "seq" + std::to_string(getpid());
 
 proto::TransportOptions ShmOnly() { return ShmOnlyTransport(10); }
-
 
 const SequenceShape kShape{20, 74, 128, 99};
 
@@ -36,43 +37,104 @@ Sequence Valid(float tag) {
   return s;
 }
 
+// Takes sequences on a thread of its own, as the learner's ingest thread does.
+class Drain {
+ public:
+  explicit Drain(SequenceSubscriber* subscriber)
+      : thread_([this, subscriber] {
+          Sequence s;
+          while (!done_) {
+            if (!subscriber->Take(std::chrono::milliseconds(20), &s)) continue;
+            std::lock_guard<std::mutex> lock(mutex_);
+            taken_.push_back(std::move(s));
+          }
+        }) {}
+  ~Drain() {
+    done_ = true;
+    thread_.join();
+  }
+  std::vector<Sequence> taken() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return taken_;
+  }
+  size_t count() { return taken().size(); }
+
+ private:
+  std::atomic<bool> done_{false};
+  std::mutex mutex_;
+  std::vector<Sequence> taken_;
+  std::thread thread_;
+};
+
 TEST(SequenceChannel, EverySentSequenceArrivesIntact) {
   std::string error;
   auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
   auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
   ASSERT_NE(learner, nullptr) << error;
   ASSERT_NE(actor, nullptr) << error;
-  std::atomic<int> arrived{0};
-  std::atomic<float> tag_sum{0};
-  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, [&](Sequence&& s) {
-    tag_sum = tag_sum + s.rewards[0];
-    EXPECT_EQ(s.policy_version, 3u);
-    EXPECT_EQ(s.initial_h.size(), 128u);
-    ++arrived;
-  }, &error);
-  auto publisher = SequencePublisher::Create(actor.get(), kShape, 7, &error);
+  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, &error);
+  auto publisher = SequencePublisher::Create(actor.get(), kShape, 7, 64, &error);
   ASSERT_NE(subscriber, nullptr) << error;
   ASSERT_NE(publisher, nullptr) << error;
-  ASSERT_TRUE(WaitFor([&] { return publisher->matched() > 0; }));
-  for (int i = 1; i <= 300; ++i) ASSERT_TRUE(publisher->Publish(Valid(static_cast<float>(i))));  // past the 256-deep history
-  ASSERT_TRUE(WaitFor([&] { return arrived == 300; }));
+  Drain drain(subscriber.get());
+  for (int i = 1; i <= 300; ++i) {  // several credit windows
+    ASSERT_TRUE(WaitFor([&] { return publisher->HasCredit(); }));
+    ASSERT_TRUE(publisher->Publish(Valid(static_cast<float>(i))));
+  }
+  ASSERT_TRUE(publisher->Flush(std::chrono::seconds(5)));
+  ASSERT_TRUE(WaitFor([&] { return drain.count() == 300; }));
+  float tag_sum = 0;
+  for (const Sequence& s : drain.taken()) {
+    tag_sum += s.rewards[0];
+    EXPECT_EQ(s.policy_version, 3u);
+    EXPECT_EQ(s.initial_h.size(), 128u);
+    EXPECT_EQ(s.actor_id, 7u);
+  }
   EXPECT_EQ(publisher->sent(), 300u);
   EXPECT_EQ(subscriber->received().at(7), 300);
   EXPECT_FLOAT_EQ(tag_sum, 300 * 301 / 2);
   EXPECT_EQ(subscriber->rejections().total(), 0);
 }
 
+TEST(SequenceChannel, ALearnerThatDoesNotTakeStopsTheActorAndLosesNothing) {
+  std::string error;
+  auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, &error);
+  auto publisher = SequencePublisher::Create(actor.get(), kShape, 1, 16, &error);
+  EXPECT_FALSE(publisher->HasCredit());  // no learner has spoken yet
+  Sequence taken;
+  EXPECT_FALSE(subscriber->Take(std::chrono::milliseconds(300), &taken));  // announces the learner
+  ASSERT_TRUE(WaitFor([&] { return publisher->HasCredit() && publisher->LearnerPresent(); }));
+  int written = 0;
+  while (publisher->HasCredit()) ASSERT_TRUE(publisher->Publish(Valid(static_cast<float>(++written))));
+  EXPECT_EQ(written, 16);  // the credit window, and not one more
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_FALSE(publisher->HasCredit());
+  ASSERT_TRUE(subscriber->Take(std::chrono::seconds(2), &taken));
+  EXPECT_EQ(taken.rewards[0], 1);
+  ASSERT_TRUE(WaitFor([&] { return publisher->HasCredit(); }));  // one taken, one more allowed
+  ASSERT_TRUE(publisher->Publish(Valid(static_cast<float>(++written))));
+  for (int i = 2; i <= written; ++i) {
+    ASSERT_TRUE(subscriber->Take(std::chrono::seconds(2), &taken));
+    EXPECT_EQ(taken.rewards[0], static_cast<float>(i));
+  }
+  EXPECT_EQ(subscriber->received().at(1), written);
+  EXPECT_FALSE(subscriber->Take(std::chrono::milliseconds(50), &taken));  // reports the last take
+  ASSERT_TRUE(WaitFor([&] { return publisher->taken() == 17u; }));
+}
+
 TEST(SequenceChannel, MalformedSequencesAreCountedByReason) {
   std::string error;
   auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
   auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
-  std::atomic<int> arrived{0};
-  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, [&](Sequence&&) { ++arrived; }, &error);
+  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, &error);
+  Drain drain(subscriber.get());
   SequenceShape other_layout = kShape;
   other_layout.layout_hash = 1;
-  auto foreign_layout = SequencePublisher::Create(actor.get(), other_layout, 1, &error);
-  auto good = SequencePublisher::Create(actor.get(), kShape, 2, &error);
-  ASSERT_TRUE(WaitFor([&] { return good->matched() > 0 && foreign_layout->matched() > 0; }));
+  auto foreign_layout = SequencePublisher::Create(actor.get(), other_layout, 1, 64, &error);
+  auto good = SequencePublisher::Create(actor.get(), kShape, 2, 64, &error);
+  ASSERT_TRUE(WaitFor([&] { return good->HasCredit() && foreign_layout->HasCredit(); }));
   ASSERT_TRUE(foreign_layout->Publish(Valid(1)));
   Sequence short_one = Valid(1);
   short_one.rewards.pop_back();
@@ -84,17 +146,24 @@ TEST(SequenceChannel, MalformedSequencesAreCountedByReason) {
   inf.rewards[0] = INFINITY;
   ASSERT_TRUE(good->Publish(inf));
   ASSERT_TRUE(good->Publish(Valid(2)));
-  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 4 && arrived == 1; }));
+  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 4 && drain.count() == 1; }));
   const auto counts = subscriber->rejections().counts();
   EXPECT_EQ(counts.at("layout_hash"), 1);
   EXPECT_EQ(counts.at("shape"), 1);
   EXPECT_EQ(counts.at("non_finite"), 2);
-  // A restarted actor that numbers from 1 again is caught as out of order.
-  auto restarted = SequencePublisher::Create(actor.get(), kShape, 2, &error);
-  ASSERT_TRUE(WaitFor([&] { return restarted->matched() > 0; }));
-  ASSERT_TRUE(restarted->Publish(Valid(3)));
+  // A second writer of the same session numbering from 1 again is a duplicate...
+  auto duplicate = SequencePublisher::Create(actor.get(), kShape, 2, 64, &error);
+  ASSERT_TRUE(WaitFor([&] { return duplicate->HasCredit(); }));
+  ASSERT_TRUE(duplicate->Publish(Valid(3)));
   ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().counts().count("duplicate_or_out_of_order") == 1; }));
-  EXPECT_EQ(arrived, 1);
+  EXPECT_EQ(drain.count(), 1u);
+  // ...but a restarted actor process is a new session, and its sequence 1 is accepted.
+  auto restarted_process = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  auto restarted = SequencePublisher::Create(restarted_process.get(), kShape, 2, 64, &error);
+  ASSERT_TRUE(WaitFor([&] { return restarted->HasCredit(); }));
+  ASSERT_TRUE(restarted->Publish(Valid(4)));
+  ASSERT_TRUE(WaitFor([&] { return drain.count() == 2; }));
+  EXPECT_EQ(subscriber->received().at(2), 2);
 }
 
 }  // namespace

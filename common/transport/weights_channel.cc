@@ -5,8 +5,8 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <chrono>
 #include <cmath>
-#include <limits>
 #include <mutex>
 
 #include "common/transport/dds_entities.h"
@@ -18,6 +18,11 @@ namespace dds = eprosima::fastdds::dds;
 namespace {
 
 constexpr char kTopic[] = "lsnav_weights";
+
+int64_t RealtimeNanoseconds() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 dds::Topic* WeightsTopic(dds::DomainParticipant* participant) {
   return FindOrCreateTopic<lsnav::dds::WeightsPubSubType>(participant, kTopic);
@@ -37,6 +42,7 @@ struct WeightsPublisher::Impl {
   dds::DataWriter* writer = nullptr;
   std::string experiment_id;
   uint64_t layout_hash = 0;
+  uint64_t session = 0;
 };
 
 WeightsPublisher::WeightsPublisher(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -57,6 +63,7 @@ std::unique_ptr<WeightsPublisher> WeightsPublisher::Create(DdsParticipant* parti
   impl->writer = writer;
   impl->experiment_id = participant->experiment_id();
   impl->layout_hash = layout_hash;
+  impl->session = participant->session();
   return std::unique_ptr<WeightsPublisher>(new WeightsPublisher(std::move(impl)));
 }
 
@@ -64,7 +71,9 @@ bool WeightsPublisher::Publish(uint64_t version, const std::vector<float>& weigh
   lsnav::dds::Weights sample;
   sample.experiment_id(impl_->experiment_id);
   sample.schema_version(kSchemaVersion);
+  sample.session(impl_->session);
   sample.version(version);
+  sample.publish_time_ns(RealtimeNanoseconds());
   sample.layout_hash(impl_->layout_hash);
   sample.values(weights);
   return impl_->writer->write(&sample);
@@ -95,10 +104,12 @@ struct WeightsSubscriber::Impl : public dds::DataReaderListener {
         rejections.Reject("non_finite", "version " + std::to_string(sample.version()));
       } else {
         std::lock_guard<std::mutex> lock(mutex);
-        if (!have || sample.version() > version) {
-          version = sample.version();
-          weights = sample.values();
-          have = true;
+        if (!have || sample.session() != session || sample.version() > newest.version) {
+          session = sample.session();
+          newest.version = sample.version();
+          newest.publish_time_ns = sample.publish_time_ns();
+          newest.values = std::move(sample.values());
+          have = fresh = true;
         }
       }
     }
@@ -110,9 +121,10 @@ struct WeightsSubscriber::Impl : public dds::DataReaderListener {
   int64_t num_floats = 0;
   Rejections rejections{"weights"};
   std::mutex mutex;
-  bool have = false;
-  uint64_t version = 0;
-  std::vector<float> weights;
+  bool have = false;   // a sample was ever accepted
+  bool fresh = false;  // `newest` has not been taken yet
+  uint64_t session = 0;
+  ReceivedWeights newest;
 };
 
 WeightsSubscriber::WeightsSubscriber(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -140,12 +152,11 @@ std::unique_ptr<WeightsSubscriber> WeightsSubscriber::Create(DdsParticipant* par
   return std::unique_ptr<WeightsSubscriber>(new WeightsSubscriber(std::move(impl)));
 }
 
-bool WeightsSubscriber::TakeNewer(uint64_t* version, std::vector<float>* weights) {
+bool WeightsSubscriber::TakeNewer(ReceivedWeights* weights) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (!impl_->have) return false;
-  if (*version != std::numeric_limits<uint64_t>::max() && impl_->version <= *version) return false;
-  *version = impl_->version;
-  *weights = impl_->weights;
+  if (!impl_->fresh) return false;
+  impl_->fresh = false;
+  *weights = std::move(impl_->newest);  // later samples are compared by version alone
   return true;
 }
 

@@ -21,6 +21,7 @@ class WeightsPublisher {
   static std::unique_ptr<WeightsPublisher> Create(DdsParticipant* participant, uint64_t layout_hash,
                                                   std::string* error);
   ~WeightsPublisher();
+  // Stamps the sample with this process's session and the wall-clock time.
   bool Publish(uint64_t version, const std::vector<float>& weights);
   // Readers currently matched.
   int matched() const;
@@ -31,16 +32,23 @@ class WeightsPublisher {
   std::unique_ptr<Impl> impl_;
 };
 
-// The actor's end: keeps the newest valid weights. A sample from another experiment, with
-// another schema or layout, the wrong size or a non-finite value is rejected and counted.
+struct ReceivedWeights {
+  uint64_t version = 0;
+  int64_t publish_time_ns = 0;  // the learner's CLOCK_REALTIME at write()
+  std::vector<float> values;
+};
+
+// The actor's end: keeps the newest valid weights. Newest means a higher version from the
+// same learner session, or anything from a new session (a learner resumed from an older
+// checkpoint counts from there). A sample from another experiment, with another schema
+// or layout, the wrong size or a non-finite value is rejected and counted.
 class WeightsSubscriber {
  public:
   static std::unique_ptr<WeightsSubscriber> Create(DdsParticipant* participant, uint64_t layout_hash,
                                                    int64_t num_floats, std::string* error);
   ~WeightsSubscriber();
-  // Copies out the newest weights if their version is above `*version` (or if
-  // `*version` is UINT64_MAX, any). Thread-safe.
-  bool TakeNewer(uint64_t* version, std::vector<float>* weights);
+  // Moves out the newest weights if they arrived since the last call. Thread-safe.
+  bool TakeNewer(ReceivedWeights* weights);
   const Rejections& rejections() const;
 
  private:

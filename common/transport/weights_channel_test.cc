@@ -20,7 +20,6 @@ proto::TransportOptions ShmOnly() { return ShmOnlyTransport(150); }
 // This process's experiment: parallel test processes neither share a domain nor a partition.
 const std::string kExperiment = "exp" + std::to_string(getpid());
 constexpr uint64_t kHash = 1234;
-constexpr uint64_t kAny = std::numeric_limits<uint64_t>::max();
 
 TEST(WeightsChannel, LateJoinerGetsTheNewestWeightsAtOnce) {
   std::string error;
@@ -36,16 +35,38 @@ TEST(WeightsChannel, LateJoinerGetsTheNewestWeightsAtOnce) {
   ASSERT_NE(actor, nullptr) << error;
   auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 129541, &error);
   ASSERT_NE(subscriber, nullptr) << error;
-  uint64_t version = kAny;
-  std::vector<float> weights;
-  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&version, &weights); }));
-  EXPECT_EQ(version, 2u);  // keep-last 1: only the newest, never the stale v1
-  EXPECT_EQ(weights, v2);
+  ReceivedWeights weights;
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
+  EXPECT_EQ(weights.version, 2u);  // keep-last 1: only the newest, never the stale v1
+  EXPECT_EQ(weights.values, v2);
+  EXPECT_GT(weights.publish_time_ns, 0);
 
   ASSERT_TRUE(publisher->Publish(3, v1));
-  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&version, &weights); }));
-  EXPECT_EQ(version, 3u);
-  EXPECT_FALSE(subscriber->TakeNewer(&version, &weights));  // nothing newer yet
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
+  EXPECT_EQ(weights.version, 3u);
+  EXPECT_FALSE(subscriber->TakeNewer(&weights));  // nothing newer yet
+}
+
+TEST(WeightsChannel, AResumedLearnerIsFollowedEvenFromALowerVersion) {
+  std::string error;
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 2, &error);
+  ReceivedWeights weights;
+  {
+    auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+    auto publisher = WeightsPublisher::Create(learner.get(), kHash, &error);
+    ASSERT_TRUE(publisher->Publish(500, {1, 1}));
+    ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
+    ASSERT_TRUE(publisher->Publish(400, {9, 9}));  // same session, older: ignored
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_FALSE(subscriber->TakeNewer(&weights));
+  }
+  auto resumed = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+  auto publisher = WeightsPublisher::Create(resumed.get(), kHash, &error);
+  ASSERT_TRUE(publisher->Publish(300, {2, 2}));  // from a checkpoint taken at update 300
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
+  EXPECT_EQ(weights.version, 300u);
+  EXPECT_EQ(weights.values, std::vector<float>({2, 2}));
 }
 
 TEST(WeightsChannel, BadSamplesAreCountedAndDropped) {
@@ -67,12 +88,11 @@ TEST(WeightsChannel, BadSamplesAreCountedAndDropped) {
   ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 2; }));
   ASSERT_TRUE(right->Publish(9, {1, 2, std::nanf(""), 4}));
   ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 3; }));
-  uint64_t version = kAny;
-  std::vector<float> weights;
-  EXPECT_FALSE(subscriber->TakeNewer(&version, &weights));  // nothing trusted so far
+  ReceivedWeights weights;
+  EXPECT_FALSE(subscriber->TakeNewer(&weights));  // nothing trusted so far
   ASSERT_TRUE(right->Publish(10, {1, 2, 3, 4}));
-  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&version, &weights); }));
-  EXPECT_EQ(version, 10u);
+  ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
+  EXPECT_EQ(weights.version, 10u);
   const auto counts = subscriber->rejections().counts();
   EXPECT_EQ(counts.at("layout_hash"), 1);
   EXPECT_EQ(counts.at("shape"), 1);
@@ -90,9 +110,8 @@ TEST(WeightsChannel, ExperimentsAreIsolated) {
   ASSERT_TRUE(foreign->Publish(1, {1, 2}));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(foreign->matched(), 0);  // another partition: never matched
-  uint64_t version = kAny;
-  std::vector<float> weights;
-  EXPECT_FALSE(subscriber->TakeNewer(&version, &weights));
+  ReceivedWeights weights;
+  EXPECT_FALSE(subscriber->TakeNewer(&weights));
 }
 
 }  // namespace

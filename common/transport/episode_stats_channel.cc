@@ -1,0 +1,152 @@
+#include "common/transport/episode_stats_channel.h"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <cmath>
+
+#include "common/transport/dds_entities.h"
+#include "common/transport/weights_channel.h"
+#include "lsnav/dds/episode_statsPubSubTypes.h"
+
+namespace lsnav::common {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+constexpr char kTopic[] = "lsnav_episode_stats";
+constexpr int kMaxQueued = 256;
+
+
+dds::Topic* StatsTopic(dds::DomainParticipant* participant) {
+  return FindOrCreateTopic<lsnav::dds::EpisodeStatsPubSubType>(participant, kTopic);
+}
+
+}  // namespace
+
+struct EpisodeStatsPublisher::Impl {
+  dds::DataWriter* writer = nullptr;
+  std::string experiment_id;
+  uint32_t actor_id = 0;
+  uint64_t session = 0;
+};
+
+EpisodeStatsPublisher::EpisodeStatsPublisher(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+EpisodeStatsPublisher::~EpisodeStatsPublisher() = default;  // the participant deletes its entities
+
+std::unique_ptr<EpisodeStatsPublisher> EpisodeStatsPublisher::Create(DdsParticipant* participant, uint32_t actor_id,
+                                                                     std::string* error) {
+  auto& e = participant->entities();
+  dds::Topic* topic = StatsTopic(e.participant);
+  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
+  ReliableKeepAll(&qos, kMaxQueued);
+  dds::DataWriter* writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
+  if (writer == nullptr) {
+    *error = "transport: cannot create the episode-stats writer";
+    return nullptr;
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->writer = writer;
+  impl->experiment_id = participant->experiment_id();
+  impl->actor_id = actor_id;
+  impl->session = participant->session();
+  return std::unique_ptr<EpisodeStatsPublisher>(new EpisodeStatsPublisher(std::move(impl)));
+}
+
+bool EpisodeStatsPublisher::Publish(const proto::EpisodeRecord& r, uint64_t policy_version) {
+  lsnav::dds::EpisodeStats s;
+  s.experiment_id(impl_->experiment_id);
+  s.schema_version(kSchemaVersion);
+  s.actor_id(impl_->actor_id);
+  s.session(impl_->session);
+  s.policy_version(policy_version);
+  s.map_name(r.map());
+  s.scenario(r.scenario());
+  s.seed(r.seed());
+  s.outcome(static_cast<uint32_t>(r.outcome()));
+  s.steps(static_cast<uint32_t>(r.steps()));
+  s.episode_return(r.episode_return());
+  s.path_length_m(r.path_length_m());
+  s.shortest_path_m(r.shortest_path_m());
+  s.spl(r.spl());
+  s.max_log10_det(r.max_log10_det());
+  s.mean_log10_det(r.mean_log10_det());
+  s.unsafe_steps(static_cast<uint32_t>(r.unsafe_steps()));
+  s.entered_unsafe(r.entered_unsafe());
+  s.final_position_error_m(r.final_position_error_m());
+  return impl_->writer->write(&s);
+}
+
+struct EpisodeStatsSubscriber::Impl : public dds::DataReaderListener {
+  void on_data_available(dds::DataReader* reader) override {
+    lsnav::dds::EpisodeStats s;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) Accept(s);
+    }
+  }
+
+  void Accept(const lsnav::dds::EpisodeStats& s) {
+    const std::string who = "actor " + std::to_string(s.actor_id());
+    if (s.experiment_id() != experiment_id) return rejections.Reject("experiment_id", who);
+    if (s.schema_version() != kSchemaVersion) return rejections.Reject("schema_version", who);
+    if (!proto::Outcome_IsValid(static_cast<int>(s.outcome())) || s.outcome() == proto::OUTCOME_UNSPECIFIED) {
+      return rejections.Reject("outcome", who + " outcome " + std::to_string(s.outcome()));
+    }
+    for (double v : {s.episode_return(), s.path_length_m(), s.shortest_path_m(), s.spl(), s.mean_log10_det(),
+                     s.final_position_error_m()}) {
+      if (!std::isfinite(v)) return rejections.Reject("non_finite", who);
+    }
+    proto::EpisodeRecord r;
+    r.set_map(s.map_name());
+    r.set_scenario(s.scenario());
+    r.set_seed(s.seed());
+    r.set_outcome(static_cast<proto::Outcome>(s.outcome()));
+    r.set_steps(static_cast<int32_t>(s.steps()));
+    r.set_episode_return(s.episode_return());
+    r.set_path_length_m(s.path_length_m());
+    r.set_shortest_path_m(s.shortest_path_m());
+    r.set_spl(s.spl());
+    r.set_max_log10_det(s.max_log10_det());  // -inf is legitimate: det C can be 0
+    r.set_mean_log10_det(s.mean_log10_det());
+    r.set_unsafe_steps(static_cast<int32_t>(s.unsafe_steps()));
+    r.set_entered_unsafe(s.entered_unsafe());
+    r.set_final_position_error_m(s.final_position_error_m());
+    sink(s.actor_id(), s.policy_version(), r);
+  }
+
+  dds::DataReader* reader = nullptr;
+  std::string experiment_id;
+  Sink sink;
+  Rejections rejections{"episode_stats"};
+};
+
+EpisodeStatsSubscriber::EpisodeStatsSubscriber(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+EpisodeStatsSubscriber::~EpisodeStatsSubscriber() {
+  // The listener must not outlive its reader's callbacks.
+  if (impl_ && impl_->reader) impl_->reader->set_listener(nullptr);
+}
+
+std::unique_ptr<EpisodeStatsSubscriber> EpisodeStatsSubscriber::Create(DdsParticipant* participant, Sink sink,
+                                                                       std::string* error) {
+  auto& e = participant->entities();
+  auto impl = std::make_unique<Impl>();
+  impl->experiment_id = participant->experiment_id();
+  impl->sink = std::move(sink);
+  dds::Topic* topic = StatsTopic(e.participant);
+  dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
+  ReliableKeepAll(&qos, kMaxQueued);
+  impl->reader = topic ? e.subscriber->create_datareader(topic, qos, impl.get()) : nullptr;
+  if (impl->reader == nullptr) {
+    *error = "transport: cannot create the episode-stats reader";
+    return nullptr;
+  }
+  return std::unique_ptr<EpisodeStatsSubscriber>(new EpisodeStatsSubscriber(std::move(impl)));
+}
+
+const Rejections& EpisodeStatsSubscriber::rejections() const { return impl_->rejections; }
+
+}  // namespace lsnav::common

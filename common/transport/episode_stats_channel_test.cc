@@ -1,0 +1,77 @@
+// Over real Fast DDS, shared memory only, on a domain and partition of this process.
+#include "common/transport/episode_stats_channel.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include "common/transport/transport_test_util.h"
+
+namespace lsnav::common {
+namespace {
+
+const std::string kExperiment = "stats" + std::to_string(getpid());
+
+proto::EpisodeRecord Record(proto::Outcome outcome, int steps) {
+  proto::EpisodeRecord r;
+  r.set_map("open_room");
+  r.set_seed(42);
+  r.set_outcome(outcome);
+  r.set_steps(steps);
+  r.set_episode_return(12.5);
+  r.set_path_length_m(3.25);
+  r.set_shortest_path_m(3.0);
+  r.set_spl(3.0 / 3.25);
+  r.set_max_log10_det(-15.5);
+  r.set_mean_log10_det(-17.0);
+  r.set_unsafe_steps(3);
+  r.set_entered_unsafe(true);
+  r.set_final_position_error_m(0.02);
+  return r;
+}
+
+TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
+  std::string error;
+  auto learner = DdsParticipant::Create(ShmOnlyTransport(100), kExperiment, "learner", &error);
+  auto actor = DdsParticipant::Create(ShmOnlyTransport(100), kExperiment, "actor", &error);
+  ASSERT_NE(learner, nullptr) << error;
+  ASSERT_NE(actor, nullptr) << error;
+  std::mutex mutex;
+  std::vector<proto::EpisodeRecord> records;
+  std::vector<std::pair<uint32_t, uint64_t>> sources;
+  auto subscriber = EpisodeStatsSubscriber::Create(
+      learner.get(),
+      [&](uint32_t actor_id, uint64_t version, const proto::EpisodeRecord& r) {
+        std::lock_guard<std::mutex> lock(mutex);
+        records.push_back(r);
+        sources.emplace_back(actor_id, version);
+      },
+      &error);
+  auto publisher = EpisodeStatsPublisher::Create(actor.get(), 3, &error);
+  ASSERT_NE(subscriber, nullptr) << error;
+  ASSERT_NE(publisher, nullptr) << error;
+  ASSERT_TRUE(publisher->Publish(Record(proto::SUCCESS, 120), 50));
+  proto::EpisodeRecord nan = Record(proto::LOST, 10);
+  nan.set_episode_return(std::nan(""));
+  ASSERT_TRUE(publisher->Publish(nan, 50));
+  ASSERT_TRUE(publisher->Publish(Record(proto::OUTCOME_UNSPECIFIED, 10), 50));
+  ASSERT_TRUE(publisher->Publish(Record(proto::COLLISION, 7), 100));
+  auto count = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return records.size();
+  };
+  ASSERT_TRUE(WaitFor([&] { return count() == 2 && subscriber->rejections().total() == 2; }));
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(records[0].SerializeAsString(), Record(proto::SUCCESS, 120).SerializeAsString());
+  EXPECT_EQ(records[1].outcome(), proto::COLLISION);
+  EXPECT_EQ(sources[0], std::make_pair(3u, uint64_t{50}));
+  EXPECT_EQ(sources[1], std::make_pair(3u, uint64_t{100}));
+  EXPECT_EQ(subscriber->rejections().counts().at("non_finite"), 1);
+  EXPECT_EQ(subscriber->rejections().counts().at("outcome"), 1);
+}
+
+}  // namespace
+}  // namespace lsnav::common
