@@ -1,4 +1,4 @@
 add_executable(lsnav lsnav_main.cc bench_command.cc calibrate_command.cc config_command.cc
-  inprocess_training.cc locdemo_command.cc output_file.cc render_command.cc rollout_command.cc
+  inprocess_training.cc locdemo_command.cc render_command.cc rollout_command.cc
   train_command.cc)
 target_link_libraries(lsnav PRIVATE lsnav_common lsnav_actor lsnav_env lsnav_learner lsnav_sim lsnav_slam)

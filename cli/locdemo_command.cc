@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "actors/slam/loc_demo.h"
-#include "cli/output_file.h"
+#include "common/io/output_file.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 
@@ -26,8 +26,8 @@ int Run(const LocDemoFlags& flags) {
   std::string error;
   if (!flags.config.Load(&config, &error) ||
       !actors::slam::RunLocDemo(config, flags.map, flags.seed, &run, &error) ||
-      (!flags.csv.empty() && !WriteFileAtomically(flags.csv, actors::slam::LocDemoCsv(run), &error)) ||
-      (!flags.svg.empty() && !WriteFileAtomically(flags.svg, actors::slam::LocDemoSvg(run), &error))) {
+      (!flags.csv.empty() && !common::WriteFileAtomically(flags.csv, actors::slam::LocDemoCsv(run), &error)) ||
+      (!flags.svg.empty() && !common::WriteFileAtomically(flags.svg, actors::slam::LocDemoSvg(run), &error))) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }

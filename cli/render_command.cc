@@ -6,7 +6,7 @@
 #include "actors/sim/map_loader.h"
 #include "actors/sim/svg_renderer.h"
 #include "actors/sim/trajectory_file.h"
-#include "cli/output_file.h"
+#include "common/io/output_file.h"
 #include "common/cli/command_line.h"
 
 namespace lsnav::cli {
@@ -34,7 +34,7 @@ int Render(const RenderFlags& flags) {
   }
   actors::sim::SvgStyle style;
   style.goal_tolerance = config.env().goal_tolerance();
-  if (!WriteFileAtomically(flags.out, actors::sim::RenderSvg(map, trajectories, style), &error)) {
+  if (!common::WriteFileAtomically(flags.out, actors::sim::RenderSvg(map, trajectories, style), &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }

@@ -6,7 +6,7 @@
 #include "actors/env/baseline_policies.h"
 #include "actors/env/rollout.h"
 #include "actors/sim/svg_renderer.h"
-#include "cli/output_file.h"
+#include "common/io/output_file.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 
@@ -48,7 +48,7 @@ int Run(const RolloutFlags& flags) {
   if (!flags.svg.empty()) {
     actors::sim::SvgStyle style;
     style.goal_tolerance = config.env().goal_tolerance();
-    if (!WriteFileAtomically(flags.svg, actors::sim::RenderSvg(map->map(), result.trajectories, style), &error)) {
+    if (!common::WriteFileAtomically(flags.svg, actors::sim::RenderSvg(map->map(), result.trajectories, style), &error)) {
       std::fprintf(stderr, "%s\n", error.c_str());
       return 1;
     }

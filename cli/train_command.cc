@@ -20,7 +20,7 @@ struct TrainFlags {
   bool inprocess = false;
   std::string map;
   std::string out = "runs/latest";
-  TrainingBudget budget;
+  learner::TrainingBudget budget;
 };
 
 int Run(const TrainFlags& flags) {

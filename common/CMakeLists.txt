@@ -6,6 +6,7 @@ add_library(lsnav_common STATIC
   config/data_path.cc
   config/experiment_config.cc
   config/text_proto_file.cc
+  io/output_file.cc
   logging/process_logger.cc
   nn/eigen_q_network.cc
   rl/sequence_builder.cc

@@ -8,7 +8,8 @@ add_library(lsnav_learner STATIC
   replay/rate_limiter.cc
   replay/recurrent_replay.cc
   replay/sum_tree.cc
-  trainer.cc)
+  trainer.cc
+  training_run.cc)
 target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE ${TORCH_LIBRARIES})
 
 lsnav_add_test(learner_test

@@ -1,9 +1,9 @@
-#include "cli/output_file.h"
+#include "common/io/output_file.h"
 
 #include <cstdio>
 #include <fstream>
 
-namespace lsnav::cli {
+namespace lsnav::common {
 
 bool WriteFileAtomically(const std::string& path, const std::string& content, std::string* error) {
   const std::string temporary = path + ".tmp";
@@ -18,4 +18,4 @@ bool WriteFileAtomically(const std::string& path, const std::string& content, st
   return true;
 }
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::common
