@@ -48,9 +48,13 @@ lsnav_add_test(env_test SOURCES env/nav_env_test.cc LIBS lsnav_env)
 
 # The actor side of training: the Eigen policy stepping environments into sequences.
 add_library(lsnav_actor STATIC
+  actor/distributed_actor.cc
   actor/env_runner.cc
-  actor/exploration.cc)
-target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common)
+  actor/exploration.cc
+  actor/sequence_backlog.cc)
+target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common PRIVATE lsnav_transport)
+
+lsnav_add_test(actor_test SOURCES actor/sequence_backlog_test.cc LIBS lsnav_actor)
 
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc
@@ -59,4 +63,4 @@ lsnav_add_test(sim_test
   LIBS lsnav_sim)
 
 add_executable(lsnav-actor actor_main.cc)
-target_link_libraries(lsnav-actor PRIVATE lsnav_common)
+target_link_libraries(lsnav-actor PRIVATE lsnav_actor lsnav_common)

@@ -65,7 +65,7 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
     actors::EnvRunner runner(
         config, map, epsilons, 0, config.seed(),
         [&](common::Sequence&& sequence) {
-          while (!done && !run->Insert(std::move(sequence), kWait)) {
+          while (!done && !run->Insert(sequence, kWait)) {
           }
         },
         [&](const proto::EpisodeRecord& record, const proto::Trajectory& trajectory) {

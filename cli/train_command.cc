@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/distributed_training.h"
 #include "cli/inprocess_training.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
@@ -18,6 +19,7 @@ void OnSignal(int) { g_stop = true; }
 struct TrainFlags {
   common::ConfigFlags config;
   bool inprocess = false;
+  int actors = 2;
   std::string map;
   std::string out = "runs/latest";
   learner::TrainingBudget budget;
@@ -31,14 +33,22 @@ int Run(const TrainFlags& flags) {
     return 1;
   }
   if (!flags.map.empty()) config.mutable_simulator()->set_map(flags.map);
-  if (!flags.inprocess) {
-    std::fprintf(stderr, "lsnav train: only --inprocess is available so far (distributed training is issue 7)\n");
-    return 2;
-  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   proto::TrainingSummary summary;
-  if (!RunInProcessTraining(config, flags.budget, flags.out, g_stop, &summary, &error)) {
+  bool ok;
+  if (flags.inprocess) {
+    ok = RunInProcessTraining(config, flags.budget, flags.out, g_stop, &summary, &error);
+  } else {
+    DistributedTrainingOptions options;
+    options.actors = flags.actors;
+    options.budget = flags.budget;
+    options.out_dir = flags.out;
+    DistributedTrainingResult result;
+    ok = RunDistributedTraining(config, options, g_stop, &result, &error);
+    summary = result.summary;
+  }
+  if (!ok) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
@@ -50,9 +60,13 @@ int Run(const TrainFlags& flags) {
 
 void AddTrainCommand(CLI::App* app, int* exit_code) {
   auto flags = std::make_shared<TrainFlags>();
-  CLI::App* cmd = app->add_subcommand("train", "train the LSTM-DQN; writes a run directory");
+  CLI::App* cmd = app->add_subcommand(
+      "train", "train the LSTM-DQN: a learner and --actors actor processes over Fast DDS; writes a run directory");
   flags->config.AddTo(cmd);
   cmd->add_flag("--inprocess", flags->inprocess, "step environments in this process, without DDS");
+  cmd->add_option("--actors", flags->actors, "lsnav-actor processes (with the learner, over DDS)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->add_option("--map", flags->map, "map (sets simulator.map)");
   cmd->add_option("--out", flags->out, "run directory")->capture_default_str();
   cmd->add_option("--minutes", flags->budget.minutes, "wall-clock budget")->check(CLI::PositiveNumber)->capture_default_str();

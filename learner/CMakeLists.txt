@@ -2,6 +2,7 @@
 find_package(Torch REQUIRED)
 
 add_library(lsnav_learner STATIC
+  distributed_learner.cc
   learner_benchmark.cc
   n_step.cc
   q_network.cc
@@ -10,11 +11,11 @@ add_library(lsnav_learner STATIC
   replay/sum_tree.cc
   trainer.cc
   training_run.cc)
-target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE lsnav_transport ${TORCH_LIBRARIES})
 
 lsnav_add_test(learner_test
   SOURCES n_step_test.cc q_network_test.cc replay/recurrent_replay_test.cc trainer_test.cc
   LIBS lsnav_learner ${TORCH_LIBRARIES})
 
 add_executable(lsnav-learner learner_main.cc)
-target_link_libraries(lsnav-learner PRIVATE lsnav_common)
+target_link_libraries(lsnav-learner PRIVATE lsnav_learner lsnav_common)

@@ -2,10 +2,23 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 
 #include "common/cli/command_line.h"
+#include "common/cli/json_output.h"
 #include "common/logging/process_logger.h"
+#include "learner/distributed_learner.h"
+
+namespace {
+
+// The first signal ends training, the next one ends the drain (see DistributedLearner).
+std::atomic<int> g_signals{0};
+void OnSignal(int) { ++g_signals; }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app("lsnav-learner: trains the LSTM-DQN from the actors' sequences and "
@@ -15,6 +28,19 @@ int main(int argc, char** argv) {
   config_flags.AddTo(&app);
   std::string log_level = "info";
   lsnav::common::AddLogLevelFlag(&app, &log_level);
+  std::string out = "runs/latest", resume;
+  lsnav::learner::TrainingBudget budget;
+  double drain_timeout = 10;
+  app.add_option("--out", out, "run directory")->capture_default_str();
+  app.add_option("--resume", resume, "continue the run in this directory from its checkpoint.pt");
+  app.add_option("--minutes", budget.minutes, "wall-clock budget")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--updates", budget.max_updates, "stop after this many updates (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--target-success", budget.target_success_rate, "stop once the last-100 success rate reaches this")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--drain-timeout", drain_timeout, "seconds to keep taking sequences after training stops")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   const int parse_code = lsnav::common::ParseCommandLine(&app, argc, argv);
   if (parse_code >= 0) return parse_code;
 
@@ -25,6 +51,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  spdlog::info("config {} valid (experiment '{}')", config_flags.path(), config.experiment_id());
+  if (!resume.empty()) {
+    if (!std::filesystem::exists(resume + "/checkpoint.pt")) {
+      std::fprintf(stderr, "--resume: %s/checkpoint.pt does not exist\n", resume.c_str());
+      return 1;
+    }
+    out = resume;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  auto learner = lsnav::learner::DistributedLearner::Create(config, out, !resume.empty(), &error);
+  lsnav::proto::TrainingSummary summary;
+  if (learner == nullptr || !learner->Run(budget, g_signals, drain_timeout, &summary, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  std::printf("%s\n", lsnav::common::ToJson(summary).c_str());
   return 0;
 }

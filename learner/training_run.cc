@@ -4,6 +4,8 @@
 #include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <deque>
 #include <filesystem>
@@ -56,6 +58,7 @@ struct TrainingRun::State {
   std::atomic<bool> stopped{false};
   std::atomic<int64_t> updates{0};
   std::atomic<uint64_t> weights_version{0};
+  std::atomic<int64_t> starved_ns{0};  // the training thread waiting for data
   int64_t resumed_from = 0;
   double clock_offset = 0;  // a resumed run's clock continues from its last record
   Clock::time_point start = Clock::now();
@@ -83,6 +86,11 @@ std::unique_ptr<TrainingRun> TrainingRun::Open(const proto::ExperimentConfig& co
     *error = out_dir + ": cannot create run directory (" + ec.message() + ")";
     return nullptr;
   }
+  // libtorch frees and re-allocates tensors of hundreds of KB on every update; glibc's
+  // defaults hand them back to the kernel each time, and the page faults cost the learner
+  // process ~15% of its updates (measured). Keep freed memory in the heap instead.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   auto state = std::make_unique<State>(config);
   state->out_dir = out_dir;
   state->weights = std::move(weights);
@@ -129,7 +137,10 @@ void TrainingRun::Train() {
   std::vector<int64_t> keys;
   auto last_checkpoint = Clock::now();
   while (!s_->stopped) {
-    if (!s_->replay.Sample(learner.batch_size(), kWait, &batch)) continue;
+    const auto asked = Clock::now();
+    const bool sampled = s_->replay.Sample(learner.batch_size(), kWait, &batch);
+    s_->starved_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - asked).count();
+    if (!sampled) continue;
     s_->trainer.Update(batch, &priorities);
     keys.clear();
     for (const auto& sampled : batch) keys.push_back(sampled.key);
@@ -147,8 +158,8 @@ void TrainingRun::Train() {
   }
 }
 
-bool TrainingRun::Insert(common::Sequence&& sequence, std::chrono::milliseconds timeout) {
-  return s_->replay.Insert(std::move(sequence), timeout);
+bool TrainingRun::Insert(const common::Sequence& sequence, std::chrono::milliseconds timeout) {
+  return s_->replay.Insert(sequence, timeout);
 }
 
 void TrainingRun::AddEpisode(const proto::EpisodeRecord& record) {
@@ -183,10 +194,10 @@ void TrainingRun::RunUntil(const TrainingBudget& budget, const std::atomic<bool>
       next_progress += kProgressPeriod;
       const double run = now - begin;
       const int64_t new_updates = s_->updates - s_->resumed_from;
-      spdlog::info("{:6.0f}s  updates {:6d} ({:4.1f}/s)  episodes {:5d}  success {:5.1f}%  lost {:5.1f}%  "
-                   "collision {:5.1f}%  replay {}{}",
-                   now, s_->updates.load(), new_updates / run, episodes, 100 * success, 100 * lost, 100 * collision,
-                   s_->replay.size(), extra ? "  " + extra() : "");
+      spdlog::info("{:6.0f}s  updates {:6d} ({:4.1f}/s, waiting {:2.0f}%)  episodes {:5d}  success {:5.1f}%  "
+                   "lost {:5.1f}%  collision {:5.1f}%  replay {}{}",
+                   now, s_->updates.load(), new_updates / run, 100 * s_->starved_ns * 1e-9 / run, episodes,
+                   100 * success, 100 * lost, 100 * collision, s_->replay.size(), extra ? "  " + extra() : "");
       s_->progress << now << ',' << episodes << ',' << s_->updates << ',' << success << ',' << lost << std::endl;
       s_->curve_seconds.push_back(now);
       s_->curve_success.push_back(success);
@@ -259,6 +270,7 @@ bool TrainingRun::WriteSummary(const proto::TrainingSummary& summary, std::strin
   return common::WriteFileAtomically(s_->out_dir + "/summary.json", common::ToJson(summary) + "\n", error);
 }
 
+bool TrainingRun::stopped() const { return s_->stopped; }
 int64_t TrainingRun::updates() const { return s_->updates; }
 uint64_t TrainingRun::weights_version() const { return s_->weights_version; }
 int64_t TrainingRun::episodes() const {

@@ -43,7 +43,7 @@ class TrainingRun {
   // Broadcasts the current weights, then trains on its own thread until Stop().
   void Start();
   // Waits while the rate limiter says the learner is behind; false on timeout or after Stop().
-  bool Insert(common::Sequence&& sequence, std::chrono::milliseconds timeout);
+  bool Insert(const common::Sequence& sequence, std::chrono::milliseconds timeout);
   // Records a finished episode. Thread-safe.
   void AddEpisode(const proto::EpisodeRecord& record);
   // Logs a progress line (with `extra()` appended) and a progress.csv row every 5 s until
@@ -57,6 +57,7 @@ class TrainingRun {
   // Rewrites summary.json, after the caller has added to it.
   bool WriteSummary(const proto::TrainingSummary& summary, std::string* error) const;
 
+  bool stopped() const;
   int64_t updates() const;
   uint64_t weights_version() const;
   int64_t episodes() const;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/nn/network_layout.h"
 #include "common/transport/dds_entities.h"
 #include "common/transport/weights_channel.h"
 #include "lsnav/dds/ingest_progressPubSubTypes.h"
@@ -25,7 +26,7 @@ constexpr char kProgressTopic[] = "lsnav_ingest_progress";
 // the bound Fast DDS needs for a KEEP_ALL history.
 constexpr int kReaderCapacity = 1 << 16;
 // The learner reports progress at most this often while taking, and at least this often idle.
-constexpr auto kProgressMinPeriod = std::chrono::milliseconds(5);
+constexpr auto kProgressMinPeriod = std::chrono::milliseconds(20);
 constexpr auto kProgressHeartbeat = std::chrono::milliseconds(250);
 constexpr auto kLearnerSilence = std::chrono::seconds(2);
 
@@ -50,6 +51,12 @@ bool AllFinite(const std::vector<float>& v) {
 }
 
 }  // namespace
+
+SequenceShape SequenceShapeOf(const proto::ExperimentConfig& config) {
+  const auto& network = config.network();
+  return SequenceShape{config.replay().sequence_length(), network.input_size(),
+                       network.recurrent() ? network.lstm_hidden_size() : 0, NetworkLayout(network).hash()};
+}
 
 struct SequencePublisher::Impl : public dds::DataReaderListener {
   // Picks this session's count out of the learner's report.

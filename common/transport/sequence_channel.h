@@ -10,6 +10,7 @@
 #include "common/rl/sequence.h"
 #include "common/transport/dds_participant.h"
 #include "common/transport/rejections.h"
+#include "lsnav/proto/config.pb.h"
 
 namespace lsnav::common {
 
@@ -20,6 +21,9 @@ struct SequenceShape {
   int hidden_size = 0;  // 0 for an MLP
   uint64_t layout_hash = 0;
 };
+
+// The shape this experiment's actors send and its learner expects.
+SequenceShape SequenceShapeOf(const proto::ExperimentConfig& config);
 
 // Actor -> learner, on "lsnav_sequences": RELIABLE + KEEP_ALL, so nothing is lost.
 // Flow control is by credit: the learner reports on "lsnav_ingest_progress" how many

@@ -1,0 +1,164 @@
+#include "cli/distributed_training.h"
+
+#include <google/protobuf/text_format.h>
+#include <google/protobuf/util/json_util.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "cli/child_process.h"
+#include "common/cli/json_output.h"
+#include "common/io/output_file.h"
+
+namespace lsnav::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kActorStopSeconds = 10;
+constexpr double kLearnerStopSeconds = 60;
+
+template <typename Message>
+bool ReadJson(const std::string& path, Message* message) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return in && google::protobuf::util::JsonStringToMessage(text.str(), message).ok();
+}
+
+// The lsnav-learner and lsnav-actor built beside this executable.
+std::string SiblingBinary(const std::string& name) {
+  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / name).string();
+}
+
+std::string ThisLaunchsExperiment(const std::string& id) {
+  char host[64] = "host";
+  gethostname(host, sizeof(host) - 1);
+  return id + "-" + host + "-" + std::to_string(getpid());
+}
+
+}  // namespace
+
+bool RunDistributedTraining(const proto::ExperimentConfig& base, const DistributedTrainingOptions& options,
+                            const std::atomic<bool>& stop, DistributedTrainingResult* result, std::string* error) {
+  const std::string dir = options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    *error = dir + ": cannot create run directory (" + ec.message() + ")";
+    return false;
+  }
+  proto::ExperimentConfig config = base;
+  config.set_experiment_id(ThisLaunchsExperiment(base.experiment_id()));
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(config, &text);
+  const std::string config_path = dir + "/config.textproto";
+  if (!common::WriteFileAtomically(config_path, text, error)) return false;
+  std::filesystem::remove(dir + "/status.json", ec);
+
+  const auto start = Clock::now();
+  std::vector<std::string> learner_args = {SiblingBinary("lsnav-learner"), "--config", config_path, "--out", dir,
+                                           "--minutes", std::to_string(options.budget.minutes), "--drain-timeout",
+                                           std::to_string(kLearnerStopSeconds)};
+  if (options.budget.max_updates > 0) learner_args.insert(learner_args.end(), {"--updates", std::to_string(options.budget.max_updates)});
+  if (options.budget.target_success_rate > 0) {
+    learner_args.insert(learner_args.end(), {"--target-success", std::to_string(options.budget.target_success_rate)});
+  }
+  auto learner = ChildProcess::Spawn("learner", learner_args, options.learner_log_to_file ? dir + "/learner.log" : "",
+                                     error);
+  if (learner == nullptr) return false;
+  std::vector<std::unique_ptr<ChildProcess>> actors;
+  for (int i = 0; i < options.actors; ++i) {
+    auto actor = ChildProcess::Spawn(
+        "actor " + std::to_string(i),
+        {SiblingBinary("lsnav-actor"), "--config", config_path, "--actor-id", std::to_string(i), "--num-actors",
+         std::to_string(options.actors), "--status", dir + "/actor_" + std::to_string(i) + ".json"},
+        dir + "/actor_" + std::to_string(i) + ".log", error);
+    if (actor == nullptr) return false;
+    actors.push_back(std::move(actor));
+  }
+  spdlog::info("experiment {}: learner (pid {}) and {} actors on domain {}; run directory {}", config.experiment_id(),
+               learner->pid(), options.actors, config.transport().domain_id(), dir);
+
+  // Until the learner stops training: its budget, a signal, or a child's death.
+  bool failed = false;
+  std::vector<bool> reported(actors.size(), false);
+  while (true) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    proto::LearnerStatus status;
+    if (ReadJson(dir + "/status.json", &status) && status.state() != proto::LearnerStatus::TRAINING) break;
+    if (stop) {
+      spdlog::info("stopping: forwarding the signal to the learner and the actors");
+      learner->Signal(SIGTERM);
+      break;
+    }
+    if (!learner->Running()) {
+      spdlog::error("the learner {}; see above", learner->DescribeExit());
+      failed = true;
+      break;
+    }
+    int alive = 0;
+    for (size_t i = 0; i < actors.size(); ++i) {
+      if (actors[i]->Running()) {
+        ++alive;
+      } else if (!reported[i]) {
+        spdlog::error("{} {}; see {}/actor_{}.log", actors[i]->name(), actors[i]->DescribeExit(), dir, i);
+        reported[i] = true;
+      }
+    }
+    if (alive == 0) {
+      spdlog::error("every actor has exited; stopping the learner");
+      learner->Signal(SIGTERM);
+      failed = true;
+      break;
+    }
+  }
+  result->train_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  // Actors first: each waits for the learner to acknowledge its last sequences.
+  for (auto& actor : actors) actor->Signal(SIGTERM);
+  for (size_t i = 0; i < actors.size(); ++i) {
+    if (!actors[i]->WaitFor(kActorStopSeconds)) {
+      actors[i]->Signal(SIGKILL);
+      actors[i]->WaitFor(5);
+    }
+    if (!reported[i]) spdlog::info("{} {}", actors[i]->name(), actors[i]->DescribeExit());
+    result->actor_cpu_seconds.push_back(actors[i]->cpu_seconds());
+  }
+  learner->Signal(SIGTERM);  // ends its drain
+  if (!learner->WaitFor(kLearnerStopSeconds)) {
+    learner->Signal(SIGKILL);
+    learner->WaitFor(5);
+  }
+  spdlog::info("learner {}", learner->DescribeExit());
+  result->learner_cpu_seconds = learner->cpu_seconds();
+  if (!learner->exited_cleanly() || !ReadJson(dir + "/summary.json", &result->summary)) {
+    *error = "lsnav train: the learner " + learner->DescribeExit() + " without a summary.json in " + dir;
+    return false;
+  }
+
+  proto::TrainingSummary& summary = result->summary;
+  int64_t env_steps = 0;
+  for (int i = 0; i < options.actors; ++i) {
+    proto::ActorStatus status;
+    if (!ReadJson(dir + "/actor_" + std::to_string(i) + ".json", &status)) status.set_actor_id(i);
+    const std::string id = std::to_string(i);
+    (*summary.mutable_sequences_sent())[id] = status.sequences_sent();
+    (*summary.mutable_actor_weights_versions())[id] = status.weights_version();
+    if (!summary.sequences_received().count(id)) (*summary.mutable_sequences_received())[id] = 0;
+    env_steps += status.env_steps();
+    result->actors.push_back(status);
+  }
+  summary.set_env_steps(env_steps);
+  summary.set_env_steps_per_s(env_steps / result->train_seconds);
+  summary.set_updates_per_s(summary.updates() / result->train_seconds);
+  if (!common::WriteFileAtomically(dir + "/summary.json", common::ToJson(summary) + "\n", error)) return false;
+  if (failed) *error = "lsnav train: a process failed; see the messages above";
+  return !failed;
+}
+
+}  // namespace lsnav::cli

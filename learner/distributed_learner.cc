@@ -1,0 +1,167 @@
+#include "learner/distributed_learner.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "common/cli/json_output.h"
+#include "common/io/output_file.h"
+#include "common/nn/network_layout.h"
+#include "common/transport/episode_stats_channel.h"
+#include "common/transport/sequence_channel.h"
+#include "common/transport/weights_channel.h"
+
+namespace lsnav::learner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kTake = std::chrono::milliseconds(100);
+
+double RealtimeSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+template <typename Map>
+void CopyCounts(const std::map<std::string, int64_t>& from, Map* to) {
+  for (const auto& [key, count] : from) (*to)[key] = count;
+}
+
+}  // namespace
+
+struct DistributedLearner::Impl {
+  proto::ExperimentConfig config;
+  std::unique_ptr<common::DdsParticipant> participant;
+  std::unique_ptr<common::WeightsPublisher> weights;
+  std::unique_ptr<common::SequenceSubscriber> sequences;
+  std::unique_ptr<common::EpisodeStatsSubscriber> stats;
+  std::unique_ptr<TrainingRun> run;
+  std::thread ingest;
+  std::atomic<bool> ingest_done{false};
+  std::atomic<double> weights_published_at{0};
+  std::atomic<proto::LearnerStatus::State> state{proto::LearnerStatus::TRAINING};
+  Clock::time_point start = Clock::now();
+
+  void Ingest() {
+    common::Sequence sequence;
+    while (!ingest_done) {
+      if (!sequences->Take(kTake, &sequence)) continue;
+      // After training stops Insert fails at once: the sequence is counted, not stored.
+      while (!ingest_done && !run->Insert(sequence, kTake) && !run->stopped()) {
+      }
+    }
+  }
+
+  int64_t Received() const {
+    int64_t total = 0;
+    for (const auto& [actor, count] : sequences->received()) total += count;
+    return total;
+  }
+
+  void WriteStatus() {
+    proto::LearnerStatus status;
+    status.set_state(state);
+    status.set_updates(run->updates());
+    status.set_weights_version(run->weights_version());
+    status.set_episodes(run->episodes());
+    for (const auto& [actor, count] : sequences->received()) (*status.mutable_sequences_received())[std::to_string(actor)] = count;
+    CopyCounts(sequences->rejections().counts(), status.mutable_sequences_rejected());
+    status.set_wall_seconds(run->seconds());
+    status.set_success_rate_last_100(run->success_rate());
+    status.set_weights_published_at(weights_published_at);
+    std::string error;
+    if (!common::WriteFileAtomically(run->out_dir() + "/status.json", common::ToJson(status) + "\n", &error)) {
+      spdlog::warn("{}", error);
+    }
+  }
+};
+
+DistributedLearner::DistributedLearner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+DistributedLearner::~DistributedLearner() {
+  impl_->ingest_done = true;
+  if (impl_->ingest.joinable()) impl_->ingest.join();
+}
+
+std::unique_ptr<DistributedLearner> DistributedLearner::Create(const proto::ExperimentConfig& config,
+                                                               const std::string& out_dir, bool resume,
+                                                               std::string* error) {
+  auto impl = std::make_unique<Impl>();
+  impl->config = config;
+  impl->participant = common::DdsParticipant::Create(config.transport(), config.experiment_id(), "lsnav-learner", error);
+  if (impl->participant == nullptr) return nullptr;
+  const common::NetworkLayout layout(config.network());
+  impl->weights = common::WeightsPublisher::Create(impl->participant.get(), layout.hash(), error);
+  if (impl->weights == nullptr) return nullptr;
+  Impl* self = impl.get();
+  impl->run = TrainingRun::Open(
+      config, out_dir, resume,
+      [self](uint64_t version, const std::vector<float>& w) {
+        if (!self->weights->Publish(version, w)) spdlog::warn("weights v{} were not published", version);
+        self->weights_published_at = RealtimeSeconds();
+      },
+      error);
+  if (impl->run == nullptr) return nullptr;
+  impl->sequences = common::SequenceSubscriber::Create(impl->participant.get(), common::SequenceShapeOf(config), error);
+  if (impl->sequences == nullptr) return nullptr;
+  impl->stats = common::EpisodeStatsSubscriber::Create(
+      impl->participant.get(),
+      [self](uint32_t, uint64_t, const proto::EpisodeRecord& record) { self->run->AddEpisode(record); }, error);
+  if (impl->stats == nullptr) return nullptr;
+  if (resume) spdlog::info("resumed {} at update {}", out_dir, impl->run->updates());
+  return std::unique_ptr<DistributedLearner>(new DistributedLearner(std::move(impl)));
+}
+
+bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int>& signals, double drain_timeout_s,
+                             proto::TrainingSummary* summary, std::string* error) {
+  Impl& l = *impl_;
+  l.start = Clock::now();
+  l.run->Start();
+  l.ingest = std::thread([&l] { l.Ingest(); });
+  std::atomic<bool> stop{false};
+  std::thread watcher([&] {
+    auto next_status = Clock::now();
+    while (!stop) {
+      if (signals > 0 && l.state == proto::LearnerStatus::TRAINING) stop = true;
+      if (Clock::now() >= next_status) {
+        l.WriteStatus();
+        next_status += std::chrono::seconds(1);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  l.run->RunUntil(budget, stop, [&] {
+    const double seconds = std::chrono::duration<double>(Clock::now() - l.start).count();
+    return fmt::format("sequences {} ({:.0f}/s)  rejected {}  weights v{} to {} actors", l.Received(),
+                       l.Received() / seconds, l.sequences->rejections().total(), l.run->weights_version(),
+                       l.weights->matched());
+  });
+  stop = true;
+  watcher.join();
+  const double train_seconds = std::chrono::duration<double>(Clock::now() - l.start).count();
+  l.run->Stop();
+  l.state = proto::LearnerStatus::DRAINING;
+  l.WriteStatus();
+  const int signals_at_drain = signals;
+  spdlog::info("training stopped at update {}; taking the actors' last sequences", l.run->updates());
+  const auto drain_end = Clock::now() + std::chrono::duration<double>(drain_timeout_s);
+  while (signals == signals_at_drain && Clock::now() < drain_end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // Whatever is still in the reader was acknowledged to an actor: count it too.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  l.ingest_done = true;
+  l.ingest.join();
+  l.state = proto::LearnerStatus::DONE;
+  l.WriteStatus();
+  if (!l.run->Finish(summary, error)) return false;
+  for (const auto& [actor, count] : l.sequences->received()) (*summary->mutable_sequences_received())[std::to_string(actor)] = count;
+  CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
+  CopyCounts(l.stats->rejections().counts(), summary->mutable_episode_stats_rejected());
+  summary->set_sequences_per_s(l.Received() / train_seconds);
+  return l.run->WriteSummary(*summary, error);
+}
+
+}  // namespace lsnav::learner
