@@ -38,7 +38,9 @@ std::string SiblingBinary(const std::string& name) {
 std::string ThisLaunchsExperiment(const std::string& id) {
   char host[64] = "host";
   gethostname(host, sizeof(host) - 1);
-  return id + "-" + host + "-" + std::to_string(getpid());
+  // Within the 64 characters an experiment id may have.
+  const std::string suffix = "-" + std::string(host).substr(0, 20) + "-" + std::to_string(getpid());
+  return id.substr(0, 64 - suffix.size()) + suffix;
 }
 
 }  // namespace

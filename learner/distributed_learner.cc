@@ -49,8 +49,7 @@ struct DistributedLearner::Impl {
     while (!ingest_done) {
       if (!sequences->Take(kTake, &sequence)) continue;
       // After training stops Insert fails at once: the sequence is counted, not stored.
-      while (!ingest_done && !run->Insert(sequence, kTake) && !run->stopped()) {
-      }
+      while (!ingest_done && !run->Insert(sequence, kTake) && !run->stopped()) sequences->KeepAlive();
     }
   }
 

@@ -21,3 +21,13 @@ set_tests_properties(install_deps_is_idempotent PROPERTIES
 add_test(NAME ci_runs_readme_test_command
   COMMAND sh -c "cmd=$(tail -n 1 .ci/run) && grep -qxF \"$cmd\" README.md"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The distributed runtime over real Fast DDS on loopback, alone on the machine so that
+# its timings (a restarted actor acting within 2 s) are its own.
+add_executable(distributed_test distributed_test.cc)
+target_link_libraries(distributed_test PRIVATE lsnav_child_process lsnav_transport lsnav_common lsnav_test_process
+                      GTest::gtest_main)
+target_compile_definitions(distributed_test PRIVATE ${lsnav_bins})
+add_dependencies(distributed_test lsnav lsnav-actor lsnav-learner)
+gtest_discover_tests(distributed_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)

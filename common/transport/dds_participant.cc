@@ -19,7 +19,8 @@ DdsParticipant::DdsParticipant(std::unique_ptr<Entities> entities, std::string e
 
 std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOptions& options,
                                                        const std::string& experiment_id, const std::string& name,
-                                                       std::string* error) {
+                                                       std::string* error, const std::string& partition) {
+  const std::string partition_name = partition.empty() ? experiment_id : partition;
   auto* factory = DomainParticipantFactory::get_instance();
   eprosima::fastdds::dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(name);
@@ -52,9 +53,9 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
     return nullptr;
   }
   eprosima::fastdds::dds::PublisherQos publisher_qos = entities->participant->get_default_publisher_qos();
-  publisher_qos.partition().push_back(experiment_id.c_str());
+  publisher_qos.partition().push_back(partition_name.c_str());
   eprosima::fastdds::dds::SubscriberQos subscriber_qos = entities->participant->get_default_subscriber_qos();
-  subscriber_qos.partition().push_back(experiment_id.c_str());
+  subscriber_qos.partition().push_back(partition_name.c_str());
   entities->publisher = entities->participant->create_publisher(publisher_qos);
   entities->subscriber = entities->participant->create_subscriber(subscriber_qos);
   if (entities->publisher == nullptr || entities->subscriber == nullptr) {

@@ -17,10 +17,11 @@ class DdsParticipant {
  public:
   struct Entities;  // Fast DDS objects, for the channels in this folder
 
-  // nullptr and `error` if Fast DDS refuses the participant.
+  // nullptr and `error` if Fast DDS refuses the participant. `partition` defaults to the
+  // experiment id; tests set another to play a misconfigured peer.
   static std::unique_ptr<DdsParticipant> Create(const proto::TransportOptions& options,
                                                 const std::string& experiment_id, const std::string& name,
-                                                std::string* error);
+                                                std::string* error, const std::string& partition = "");
   ~DdsParticipant();
 
   Entities& entities() { return *entities_; }

@@ -312,6 +312,8 @@ bool SequenceSubscriber::Take(std::chrono::milliseconds timeout, Sequence* seque
   }
 }
 
+void SequenceSubscriber::KeepAlive() { impl_->ReportProgress(impl_->unreported); }
+
 const Rejections& SequenceSubscriber::rejections() const { return impl_->rejections; }
 
 std::map<uint32_t, int64_t> SequenceSubscriber::received() const {

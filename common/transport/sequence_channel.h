@@ -69,6 +69,9 @@ class SequenceSubscriber {
   // The next valid sequence, waiting up to `timeout`; false if none came. Reports what
   // it has taken to the actors (their credit). One thread.
   bool Take(std::chrono::milliseconds timeout, Sequence* sequence);
+  // Reports progress if it is due, for an ingest thread that is not taking (its replay
+  // is full for now): the actors must not take a busy learner for a gone one.
+  void KeepAlive();
   const Rejections& rejections() const;
   // Accepted sequences per actor id.
   std::map<uint32_t, int64_t> received() const;

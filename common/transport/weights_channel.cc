@@ -54,6 +54,9 @@ std::unique_ptr<WeightsPublisher> WeightsPublisher::Create(DdsParticipant* parti
   dds::Topic* topic = WeightsTopic(e.participant);
   dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
   LatestOnly(&qos);
+  // A joining actor is served on the writer's heartbeat; the default 3 s period made a
+  // restarted actor wait ~1.5 s for its first weights (measured).
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100 * 1000 * 1000);
   dds::DataWriter* writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
   if (writer == nullptr) {
     *error = "transport: cannot create the weights writer";

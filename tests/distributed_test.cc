@@ -1,0 +1,277 @@
+// The distributed runtime end to end: real lsnav-learner and lsnav-actor processes over
+// real Fast DDS, shared memory plus UDP on 127.0.0.1 only, on a domain and partition of
+// this test process. CTest runs these alone (RUN_SERIAL), so their timings are the
+// system's and not a neighbour's.
+#include <google/protobuf/util/json_util.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "cli/child_process.h"
+#include "common/config/experiment_config.h"
+#include "common/transport/sequence_channel.h"
+#include "common/transport/transport_test_util.h"
+#include "lsnav/proto/episode.pb.h"
+#include "tests/run_process.h"
+#include "tests/temp_path.h"
+
+namespace lsnav::tests {
+namespace {
+
+using cli::ChildProcess;
+
+const int kDomain = 20 + getpid() % 80;
+
+std::string Experiment() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return "d" + std::to_string(getpid()) + "_" + std::to_string(std::hash<std::string>()(test) % 100000);
+}
+
+// The shipped config, kept on loopback and on this test's domain and partition.
+std::vector<std::string> Overrides(const std::string& experiment) {
+  return {"--set", "transport.udp_interfaces=127.0.0.1", "--set", "transport.domain_id=" + std::to_string(kDomain),
+          "--set", "experiment_id=" + experiment};
+}
+
+template <typename Message>
+bool ReadJson(const std::string& path, Message* message) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return in && google::protobuf::util::JsonStringToMessage(text.str(), message).ok();
+}
+
+double Now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
+
+class Distributed : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = TempPath("run");
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    for (auto& child : children_) child->Signal(SIGKILL);
+    children_.clear();
+    std::filesystem::remove_all(dir_);
+  }
+
+  ChildProcess* Learner(const std::vector<std::string>& extra, const std::string& log = "learner.log") {
+    std::vector<std::string> args = {LSNAV_LEARNER_BIN, "--config", "configs/paper.textproto", "--out", dir_,
+                                     "--minutes", "3", "--drain-timeout", "2"};
+    for (const auto& a : Overrides(experiment_)) args.push_back(a);
+    for (const auto& a : extra) args.push_back(a);
+    return Spawn("learner", args, log);
+  }
+  ChildProcess* Actor(int id, int of) {
+    std::vector<std::string> args = {LSNAV_ACTOR_BIN, "--config", "configs/paper.textproto", "--actor-id",
+                                     std::to_string(id), "--num-actors", std::to_string(of), "--status",
+                                     ActorStatusPath(id)};
+    for (const auto& a : Overrides(experiment_)) args.push_back(a);
+    return Spawn("actor", args, "actor_" + std::to_string(id) + ".log");
+  }
+  ChildProcess* Spawn(const std::string& name, const std::vector<std::string>& args, const std::string& log) {
+    std::string error;
+    auto child = ChildProcess::Spawn(name, args, dir_ + "/" + log, &error);
+    EXPECT_NE(child, nullptr) << error;
+    children_.push_back(std::move(child));
+    return children_.back().get();
+  }
+  std::string ActorStatusPath(int id) const { return dir_ + "/actor_" + std::to_string(id) + ".json"; }
+  proto::ActorStatus ActorStatus(int id) const {
+    proto::ActorStatus status;
+    ReadJson(ActorStatusPath(id), &status);
+    return status;
+  }
+  proto::LearnerStatus LearnerStatus() const {
+    proto::LearnerStatus status;
+    ReadJson(dir_ + "/status.json", &status);
+    return status;
+  }
+  std::string Log(const std::string& name) const {
+    std::ifstream in(dir_ + "/" + name);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  std::string dir_;
+  std::string experiment_ = Experiment();
+  std::vector<std::unique_ptr<ChildProcess>> children_;
+};
+
+TEST_F(Distributed, TrainRunsALearnerAndTwoActorsAndEverySequenceSentIsReceived) {
+  std::string command = std::string(LSNAV_BIN) + " train --config configs/paper.textproto --actors 2 --minutes 0.33" +
+                        " --out " + dir_;
+  for (const auto& a : Overrides(experiment_)) command += " " + a;
+  const ProcessResult result = Execute(command + " 2>&1");
+  ASSERT_EQ(result.exit_code, 0) << result.out;
+  EXPECT_NE(result.out.find("updates"), std::string::npos) << "no progress line:\n" << result.out;
+  EXPECT_NE(result.out.find("actor 0 exited with code 0"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("learner exited with code 0"), std::string::npos) << result.out;
+  proto::TrainingSummary summary;
+  ASSERT_TRUE(ReadJson(dir_ + "/summary.json", &summary));
+  ASSERT_EQ(summary.sequences_sent_size(), 2);
+  for (const std::string id : {"0", "1"}) {
+    EXPECT_GT(summary.sequences_sent().at(id), 100) << "actor " << id;
+    EXPECT_EQ(summary.sequences_sent().at(id), summary.sequences_received().at(id)) << "actor " << id;
+    EXPECT_GT(summary.actor_weights_versions().at(id), 0u) << "actor " << id;
+    const proto::ActorStatus actor = ActorStatus(std::stoi(id));
+    EXPECT_GE(actor.weights_applied(), 3) << "the weights version did not rise at actor " << id;
+  }
+  EXPECT_EQ(summary.sequences_rejected_size(), 0);
+  EXPECT_GT(summary.weights_version_final(), 0u);
+  EXPECT_GT(summary.episodes(), 0);
+  EXPECT_GT(summary.env_steps_per_s(), 0);
+  EXPECT_GT(summary.updates_per_s(), 0);
+  for (const char* file : {"config.textproto", "checkpoint.pt", "progress.csv", "episodes.jsonl", "curve.svg"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_ + "/" + file)) << file;
+  }
+}
+
+TEST_F(Distributed, AKilledActorRestartsActingWithCurrentWeightsWithinTwoSeconds) {
+  Learner({});
+  Actor(0, 2);
+  ChildProcess* victim = Actor(1, 2);
+  ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).env_steps() > 2000 && LearnerStatus().updates() > 100; }, 60))
+      << Log("learner.log");
+  victim->Signal(SIGKILL);
+  ASSERT_TRUE(victim->WaitFor(5));
+  const int64_t updates_at_kill = LearnerStatus().updates();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_GT(LearnerStatus().updates(), updates_at_kill) << "the learner stopped with the actor";
+  std::filesystem::remove(ActorStatusPath(1));
+
+  const uint64_t current = LearnerStatus().weights_version();
+  const double spawned = Now();
+  Actor(1, 2);
+  ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).weights_applied() > 0; }, 10)) << Log("actor_1.log");
+  const proto::ActorStatus restarted = ActorStatus(1);
+  std::printf("restarted actor acting with weights v%lu (learner had v%lu) %.2f s after its spawn\n",
+              static_cast<unsigned long>(restarted.weights_version()), static_cast<unsigned long>(current),
+              restarted.weights_applied_at() - spawned);
+  EXPECT_LT(restarted.weights_applied_at() - spawned, 2.0);
+  EXPECT_GE(restarted.weights_version(), current) << Log("actor_1.log");
+  ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).env_steps() > 0; }, 5));
+}
+
+TEST_F(Distributed, AKilledLearnerResumesFromItsCheckpointAndServesTheSameActors) {
+  ChildProcess* learner = Learner({"--set", "learner.checkpoint_period_s=2"});
+  Actor(0, 2);
+  Actor(1, 2);
+  ASSERT_TRUE(common::WaitFor(
+      [&] { return std::filesystem::exists(dir_ + "/checkpoint.pt") && LearnerStatus().updates() > 300; }, 90))
+      << Log("learner.log");
+  learner->Signal(SIGKILL);
+  ASSERT_TRUE(learner->WaitFor(5));
+  const int64_t actor_steps = ActorStatus(0).env_steps();
+  ASSERT_TRUE(common::WaitFor([&] { return !ActorStatus(0).learner_present(); }, 10));
+  EXPECT_GT(ActorStatus(0).env_steps(), actor_steps) << "the actor stopped acting without its learner";
+
+  std::filesystem::remove(dir_ + "/status.json");
+  Learner({"--resume", dir_, "--set", "learner.checkpoint_period_s=2"}, "learner_resumed.log");
+  ASSERT_TRUE(common::WaitFor([&] { return Log("learner_resumed.log").find("resumed") != std::string::npos; }, 30));
+  const std::string log = Log("learner_resumed.log");
+  const size_t at = log.find("at update ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const int64_t resumed_from = std::stoll(log.substr(at + 10));
+  EXPECT_GT(resumed_from, 0);
+  const uint64_t applied_before = ActorStatus(0).weights_applied();
+  // The same actor processes, never restarted, are taken from and sent weights again.
+  ASSERT_TRUE(common::WaitFor(
+      [&] {
+        const auto status = LearnerStatus();
+        return status.updates() > resumed_from + 100 && status.sequences_received().count("0") &&
+               status.sequences_received().count("1") && ActorStatus(0).weights_applied() > applied_before;
+      },
+      60))
+      << Log("learner_resumed.log");
+  EXPECT_TRUE(ActorStatus(1).learner_present());
+}
+
+TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
+  Learner({});
+  Actor(0, 1);
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().updates() > 100; }, 60)) << Log("learner.log");
+  const int64_t updates_before = LearnerStatus().updates();
+
+  // Play misbehaving peers in the learner's partition.
+  proto::TransportOptions transport;
+  transport.set_domain_id(kDomain);
+  transport.set_kind(proto::SHM_AND_UDP);
+  transport.set_shm_segment_size_bytes(8 << 20);
+  transport.set_socket_buffer_bytes(4 << 20);
+  transport.add_udp_interfaces("127.0.0.1");
+  std::string error;
+  auto foreign = common::DdsParticipant::Create(transport, "another-experiment", "intruder", &error, experiment_);
+  auto peer = common::DdsParticipant::Create(transport, experiment_, "intruder", &error);
+  ASSERT_NE(foreign, nullptr) << error;
+  ASSERT_NE(peer, nullptr) << error;
+  proto::ExperimentConfig config;
+  ASSERT_TRUE(common::LoadExperimentConfig("configs/paper.textproto", {}, &config, &error)) << error;
+  const common::SequenceShape shape = common::SequenceShapeOf(config);
+  common::SequenceShape other_layout = shape;
+  other_layout.layout_hash ^= 1;
+  auto from_foreign = common::SequencePublisher::Create(foreign.get(), shape, 7, 64, &error);
+  auto wrong_layout = common::SequencePublisher::Create(peer.get(), other_layout, 8, 64, &error);
+  auto careless = common::SequencePublisher::Create(peer.get(), shape, 9, 64, &error);
+  auto twin = common::SequencePublisher::Create(peer.get(), shape, 9, 64, &error);  // same actor, same session
+  // The foreign one never hears the learner (its reports name another experiment), so
+  // it publishes without credit, as a misbehaving peer would.
+  ASSERT_TRUE(common::WaitFor([&] {
+    return from_foreign->matched() > 0 && wrong_layout->HasCredit() && careless->HasCredit() && twin->HasCredit();
+  }, 10));
+  auto valid = [&] {
+    common::Sequence s;
+    s.length = shape.length;
+    s.observation_size = shape.observation_size;
+    s.observations.assign((shape.length + 1) * shape.observation_size, 0.5f);
+    s.actions.assign(shape.length, 1);
+    s.rewards.assign(shape.length, 0.1f);
+    s.discounts.assign(shape.length, 1);
+    s.valid.assign(shape.length, 1);
+    s.initial_h.assign(shape.hidden_size, 0);
+    s.initial_c.assign(shape.hidden_size, 0);
+    return s;
+  };
+  ASSERT_TRUE(from_foreign->Publish(valid()));
+  ASSERT_TRUE(wrong_layout->Publish(valid()));
+  ASSERT_TRUE(careless->Publish(valid()));  // its number 1 is fine
+  common::Sequence short_one = valid();
+  short_one.actions.pop_back();
+  ASSERT_TRUE(careless->Publish(short_one));
+  common::Sequence nan = valid();
+  nan.rewards[3] = std::nanf("");
+  ASSERT_TRUE(careless->Publish(nan));
+  ASSERT_TRUE(twin->Publish(valid()));  // actor 9's number 1 again, from the same session
+
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().sequences_rejected_size() == 5; }, 10))
+      << Log("learner.log");
+  const auto rejected = LearnerStatus().sequences_rejected();
+  EXPECT_EQ(rejected.at("experiment_id"), 1);
+  EXPECT_EQ(rejected.at("layout_hash"), 1);
+  EXPECT_EQ(rejected.at("shape"), 1);
+  EXPECT_EQ(rejected.at("non_finite"), 1);
+  EXPECT_EQ(rejected.at("duplicate_or_out_of_order"), 1);
+  EXPECT_EQ(LearnerStatus().sequences_received().at("9"), 1);
+  // Training went on, and the real actor is still served.
+  const int64_t actor_received = LearnerStatus().sequences_received().at("0");
+  ASSERT_TRUE(common::WaitFor(
+      [&] {
+        const auto status = LearnerStatus();
+        return status.updates() > updates_before + 100 && status.sequences_received().at("0") > actor_received;
+      },
+      30));
+  EXPECT_NE(Log("learner.log").find("rejected sample #1 for layout_hash"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lsnav::tests
