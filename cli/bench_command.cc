@@ -8,6 +8,7 @@
 #include "actors/env/env_benchmark.h"
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
+#include "cli/system_benchmark.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 #include "learner/learner_benchmark.h"
@@ -86,6 +87,23 @@ void PrintLearner(const proto::LearnerBenchmark& r) {
               r.trained_steps_per_s(), r.inference_us_eigen(), r.inference_us_torch());
 }
 
+void PrintSystem(const proto::SystemBenchmark& r) {
+  std::printf("map %s, %s, %.0f s per run, one after another\n", r.map().c_str(), r.transport().c_str(),
+              r.seconds_per_run());
+  std::printf("  in-process        env steps/s %7.0f  sequences/s %5.0f  updates/s %5.1f  cpu %.2f cores\n",
+              r.inprocess_env_steps_per_s(), r.inprocess_sequences_per_s(), r.inprocess_updates_per_s(),
+              r.inprocess_cpu_cores());
+  for (const auto& p : r.scaling()) {
+    std::printf("  %d actor(s) + DDS  env steps/s %7.0f  sequences/s %5.0f  updates/s %5.1f  cpu learner %.2f, "
+                "actors %.2f\n",
+                p.actors(), p.env_steps_per_s(), p.sequences_per_s(), p.updates_per_s(), p.learner_cpu_cores(),
+                p.actors_cpu_cores());
+  }
+  std::printf("  dds over in-process (%d actors) x%.2f; weights latency p50 %.2f ms, p99 %.2f ms (%d samples)\n",
+              r.actors(), r.dds_over_inprocess(), r.weights_latency_p50_ms(), r.weights_latency_p99_ms(),
+              r.weights_latency_samples());
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App* app, int* exit_code) {
@@ -106,6 +124,9 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
         return true;
       },
       PrintLearner);
+  AddBenchmark<proto::SystemBenchmark>(bench, exit_code, "system",
+                                       "learner + 1, 2, 4 actor processes over Fast DDS against in-process training",
+                                       "--seconds", "seconds per run", 20, RunSystemBenchmark, PrintSystem);
 }
 
 }  // namespace lsnav::cli

@@ -56,7 +56,7 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
   if (run == nullptr) return false;
   actors::sim::TrajectoryWriter trajectories(out_dir + "/trajectories.jsonl");
   std::atomic<bool> done{false};
-  std::atomic<int64_t> env_steps{0};
+  std::atomic<int64_t> env_steps{0}, sequences{0};
   const std::vector<double> epsilons = actors::ActorEpsilons(config.actor(), 0, 1);
 
   run->Start();
@@ -67,6 +67,7 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
         [&](common::Sequence&& sequence) {
           while (!done && !run->Insert(sequence, kWait)) {
           }
+          ++sequences;
         },
         [&](const proto::EpisodeRecord& record, const proto::Trajectory& trajectory) {
           run->AddEpisode(record);
@@ -91,6 +92,7 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
   if (!run->Finish(summary, error)) return false;
   summary->set_env_steps(env_steps);
   summary->set_env_steps_per_s(env_steps / summary->wall_seconds());
+  summary->set_sequences_per_s(sequences / summary->wall_seconds());
   return run->WriteSummary(*summary, error);
 }
 

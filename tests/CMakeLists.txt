@@ -31,3 +31,7 @@ target_compile_definitions(distributed_test PRIVATE ${lsnav_bins})
 add_dependencies(distributed_test lsnav lsnav-actor lsnav-learner)
 gtest_discover_tests(distributed_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
+
+# The compose file is valid (no Docker engine runs here; this is what can be checked).
+add_test(NAME compose_file_is_valid COMMAND docker-compose -f deploy/docker-compose.yml config -q
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

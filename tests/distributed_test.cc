@@ -19,6 +19,7 @@
 #include "common/config/experiment_config.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/transport_test_util.h"
+#include "lsnav/proto/bench.pb.h"
 #include "lsnav/proto/episode.pb.h"
 #include "tests/run_process.h"
 #include "tests/temp_path.h"
@@ -271,6 +272,28 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
       },
       30));
   EXPECT_NE(Log("learner.log").find("rejected sample #1 for layout_hash"), std::string::npos);
+}
+
+TEST_F(Distributed, BenchSystemReportsThroughputLatencyAndScaling) {
+  std::string command = std::string(LSNAV_BIN) + " bench system --config configs/paper.textproto --seconds 5 --json";
+  for (const auto& a : Overrides(experiment_)) command += " " + a;
+  const ProcessResult result = Execute(command);
+  ASSERT_EQ(result.exit_code, 0) << result.out;
+  const size_t json = result.out.rfind("\n{");  // the JSON line follows the logs
+  ASSERT_NE(json, std::string::npos) << result.out;
+  proto::SystemBenchmark bench;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(result.out.substr(json + 1), &bench).ok()) << result.out;
+  ASSERT_EQ(bench.scaling_size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(bench.scaling(i).actors(), std::vector<int>({1, 2, 4})[i]);
+    EXPECT_GT(bench.scaling(i).env_steps_per_s(), 0);
+  }
+  EXPECT_GT(bench.inprocess_env_steps_per_s(), 0);
+  EXPECT_NEAR(bench.dds_over_inprocess(), bench.env_steps_per_s() / bench.inprocess_env_steps_per_s(), 1e-9);
+  EXPECT_GT(bench.weights_latency_samples(), 0);
+  EXPECT_GT(bench.weights_latency_p50_ms(), 0);
+  EXPECT_GE(bench.weights_latency_p99_ms(), bench.weights_latency_p50_ms());
+  EXPECT_EQ(bench.actor_cpu_cores_size(), 2);
 }
 
 }  // namespace

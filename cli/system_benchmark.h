@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+
+#include "lsnav/proto/bench.pb.h"
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::cli {
+
+// Runs `lsnav train --inprocess`, then the learner with 1, 2 and 4 actor processes, each
+// for `seconds`, one after another on this machine, in scratch run directories.
+bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* result,
+                        std::string* error);
+
+}  // namespace lsnav::cli
