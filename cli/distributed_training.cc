@@ -1,14 +1,11 @@
 #include "cli/distributed_training.h"
 
 #include <google/protobuf/text_format.h>
-#include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "cli/child_process.h"
@@ -21,14 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kActorStopSeconds = 10;
 constexpr double kLearnerStopSeconds = 60;
-
-template <typename Message>
-bool ReadJson(const std::string& path, Message* message) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return in && google::protobuf::util::JsonStringToMessage(text.str(), message).ok();
-}
 
 // The lsnav-learner and lsnav-actor built beside this executable.
 std::string SiblingBinary(const std::string& name) {
@@ -92,7 +81,7 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   while (true) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     proto::LearnerStatus status;
-    if (ReadJson(dir + "/status.json", &status) && status.state() != proto::LearnerStatus::TRAINING) break;
+    if (common::ReadJsonFile(dir + "/status.json", &status) && status.state() != proto::LearnerStatus::TRAINING) break;
     if (stop) {
       spdlog::info("stopping: forwarding the signal to the learner and the actors");
       learner->Signal(SIGTERM);
@@ -138,7 +127,7 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   }
   spdlog::info("learner {}", learner->DescribeExit());
   result->learner_cpu_seconds = learner->cpu_seconds();
-  if (!learner->exited_cleanly() || !ReadJson(dir + "/summary.json", &result->summary)) {
+  if (!learner->exited_cleanly() || !common::ReadJsonFile(dir + "/summary.json", &result->summary)) {
     *error = "lsnav train: the learner " + learner->DescribeExit() + " without a summary.json in " + dir;
     return false;
   }
@@ -147,7 +136,7 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   int64_t env_steps = 0;
   for (int i = 0; i < options.actors; ++i) {
     proto::ActorStatus status;
-    if (!ReadJson(dir + "/actor_" + std::to_string(i) + ".json", &status)) status.set_actor_id(i);
+    if (!common::ReadJsonFile(dir + "/actor_" + std::to_string(i) + ".json", &status)) status.set_actor_id(i);
     const std::string id = std::to_string(i);
     (*summary.mutable_sequences_sent())[id] = status.sequences_sent();
     (*summary.mutable_actor_weights_versions())[id] = status.weights_version();
@@ -158,7 +147,7 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   summary.set_env_steps(env_steps);
   summary.set_env_steps_per_s(env_steps / result->train_seconds);
   summary.set_updates_per_s(summary.updates() / result->train_seconds);
-  if (!common::WriteFileAtomically(dir + "/summary.json", common::ToJson(summary) + "\n", error)) return false;
+  if (!common::WriteJsonFile(dir + "/summary.json", summary, error)) return false;
   if (failed) *error = "lsnav train: a process failed; see the messages above";
   return !failed;
 }

@@ -8,7 +8,6 @@
 #include <thread>
 
 #include "common/cli/json_output.h"
-#include "common/io/output_file.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
@@ -71,9 +70,7 @@ struct DistributedLearner::Impl {
     status.set_success_rate_last_100(run->success_rate());
     status.set_weights_published_at(weights_published_at);
     std::string error;
-    if (!common::WriteFileAtomically(run->out_dir() + "/status.json", common::ToJson(status) + "\n", &error)) {
-      spdlog::warn("{}", error);
-    }
+    if (!common::WriteJsonFile(run->out_dir() + "/status.json", status, &error)) spdlog::warn("{}", error);
   }
 };
 

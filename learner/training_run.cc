@@ -267,7 +267,7 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
 }
 
 bool TrainingRun::WriteSummary(const proto::TrainingSummary& summary, std::string* error) const {
-  return common::WriteFileAtomically(s_->out_dir + "/summary.json", common::ToJson(summary) + "\n", error);
+  return common::WriteJsonFile(s_->out_dir + "/summary.json", summary, error);
 }
 
 bool TrainingRun::stopped() const { return s_->stopped; }

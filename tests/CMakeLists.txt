@@ -35,3 +35,8 @@ gtest_discover_tests(distributed_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DI
 # The compose file is valid (no Docker engine runs here; this is what can be checked).
 add_test(NAME compose_file_is_valid COMMAND docker-compose -f deploy/docker-compose.yml config -q
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Learner and actor on two network namespaces joined by a veth: UDP between "hosts".
+add_test(NAME multi_host_over_veth COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE_DIR:lsnav>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(multi_host_over_veth PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)

@@ -109,13 +109,19 @@ TEST(Cli, UnknownFlagGivesOneLineAndFails) {
   }
 }
 
-TEST(Cli, ActorAndLearnerValidateTheirConfig) {
+// (Their good runs are in distributed_test.)
+TEST(Cli, ActorAndLearnerRejectABadConfigInOneLine) {
   for (const std::string& bin : {std::string(LSNAV_ACTOR_BIN), std::string(LSNAV_LEARNER_BIN)}) {
-    EXPECT_EQ(Execute(bin + " --config configs/paper.textproto").exit_code, 0) << bin;
     const ProcessResult bad = Execute(bin + " --set learner.gamma=2");
     EXPECT_NE(bad.exit_code, 0) << bin;
     EXPECT_EQ(bad.out, "learner.gamma: must be in (0, 1), got 2\n") << bin;
   }
+}
+
+TEST(Cli, LearnerResumeOfADirectoryWithoutCheckpointIsOneLine) {
+  const ProcessResult bad = Execute(std::string(LSNAV_LEARNER_BIN) + " --resume /nonexistent/run");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_EQ(bad.out, "--resume: /nonexistent/run/checkpoint.pt does not exist\n");
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "cli/child_process.h"
+#include "common/cli/json_output.h"
 #include "common/config/experiment_config.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/transport_test_util.h"
@@ -40,14 +41,6 @@ std::string Experiment() {
 std::vector<std::string> Overrides(const std::string& experiment) {
   return {"--set", "transport.udp_interfaces=127.0.0.1", "--set", "transport.domain_id=" + std::to_string(kDomain),
           "--set", "experiment_id=" + experiment};
-}
-
-template <typename Message>
-bool ReadJson(const std::string& path, Message* message) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return in && google::protobuf::util::JsonStringToMessage(text.str(), message).ok();
 }
 
 double Now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
@@ -89,12 +82,12 @@ class Distributed : public ::testing::Test {
   std::string ActorStatusPath(int id) const { return dir_ + "/actor_" + std::to_string(id) + ".json"; }
   proto::ActorStatus ActorStatus(int id) const {
     proto::ActorStatus status;
-    ReadJson(ActorStatusPath(id), &status);
+    common::ReadJsonFile(ActorStatusPath(id), &status);
     return status;
   }
   proto::LearnerStatus LearnerStatus() const {
     proto::LearnerStatus status;
-    ReadJson(dir_ + "/status.json", &status);
+    common::ReadJsonFile(dir_ + "/status.json", &status);
     return status;
   }
   std::string Log(const std::string& name) const {
@@ -119,7 +112,7 @@ TEST_F(Distributed, TrainRunsALearnerAndTwoActorsAndEverySequenceSentIsReceived)
   EXPECT_NE(result.out.find("actor 0 exited with code 0"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("learner exited with code 0"), std::string::npos) << result.out;
   proto::TrainingSummary summary;
-  ASSERT_TRUE(ReadJson(dir_ + "/summary.json", &summary));
+  ASSERT_TRUE(common::ReadJsonFile(dir_ + "/summary.json", &summary));
   ASSERT_EQ(summary.sequences_sent_size(), 2);
   for (const std::string id : {"0", "1"}) {
     EXPECT_GT(summary.sequences_sent().at(id), 100) << "actor " << id;
@@ -272,6 +265,17 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
       },
       30));
   EXPECT_NE(Log("learner.log").find("rejected sample #1 for layout_hash"), std::string::npos);
+}
+
+TEST_F(Distributed, AnActorWithoutALearnerGivesUpWithOneClearLine) {
+  std::string command = std::string(LSNAV_ACTOR_BIN) + " --config configs/paper.textproto --log-level warn" +
+                        " --set actor.weights_timeout_s=1";
+  for (const auto& a : Overrides(experiment_)) command += " " + a;
+  const ProcessResult result = Execute(command);
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_EQ(CountLines(result.out), 1) << result.out;
+  EXPECT_NE(result.out.find("actor.weights_timeout_s"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find(experiment_), std::string::npos) << result.out;
 }
 
 TEST_F(Distributed, BenchSystemReportsThroughputLatencyAndScaling) {

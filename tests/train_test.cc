@@ -47,10 +47,11 @@ TEST(TrainInProcess, WritesARunDirectory) {
                    outcomes.empty() ? 0.0 : static_cast<double>(successes) / (outcomes.size() - from));
 }
 
-TEST(TrainInProcess, DistributedModeIsNotClaimedYet) {
-  const auto run = Execute(std::string(LSNAV_BIN) + " train --minutes 1");
+TEST(Train, ABadActorCountIsOneLineAndAFailure) {
+  const auto run = Execute(std::string(LSNAV_BIN) + " train --actors 0 --minutes 1");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_EQ(lsnav::tests::CountLines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("--actors"), std::string::npos) << run.out;
 }
 
 }  // namespace

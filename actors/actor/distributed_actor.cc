@@ -9,7 +9,6 @@
 #include "actors/actor/exploration.h"
 #include "actors/actor/sequence_backlog.h"
 #include "common/cli/json_output.h"
-#include "common/io/output_file.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
@@ -101,7 +100,7 @@ struct DistributedActor::Impl {
     last_status = Clock::now();
     if (status_path.empty()) return;
     std::string error;
-    if (!common::WriteFileAtomically(status_path, common::ToJson(status) + "\n", &error)) spdlog::warn("{}", error);
+    if (!common::WriteJsonFile(status_path, status, &error)) spdlog::warn("{}", error);
   }
 
   void Housekeeping() {

@@ -2,6 +2,11 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include <fstream>
+#include <sstream>
+
+#include "common/io/output_file.h"
+
 namespace lsnav::common {
 
 std::string ToJson(const google::protobuf::Message& message) {
@@ -11,6 +16,17 @@ std::string ToJson(const google::protobuf::Message& message) {
   std::string json;
   (void)google::protobuf::util::MessageToJsonString(message, &json, options);
   return json;
+}
+
+bool WriteJsonFile(const std::string& path, const google::protobuf::Message& message, std::string* error) {
+  return WriteFileAtomically(path, ToJson(message) + "\n", error);
+}
+
+bool ReadJsonFile(const std::string& path, google::protobuf::Message* message) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return in && google::protobuf::util::JsonStringToMessage(text.str(), message).ok();
 }
 
 }  // namespace lsnav::common

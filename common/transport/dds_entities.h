@@ -2,7 +2,10 @@
 
 // Internal to common/transport: the Fast DDS objects a DdsParticipant owns.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -27,6 +30,28 @@ eprosima::fastdds::dds::Topic* FindOrCreateTopic(eprosima::fastdds::dds::DomainP
   dds::TypeSupport type(new PubSubType());
   type.register_type(participant);
   return participant->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+}
+
+// A writer of PubSubType on topic `name`, with the publisher's default QoS as changed by
+// `set_qos` (so XML profiles still apply to what the channel leaves alone). nullptr on failure.
+template <typename PubSubType, typename SetQos>
+eprosima::fastdds::dds::DataWriter* CreateWriter(DdsParticipant::Entities& e, const char* name, SetQos set_qos) {
+  eprosima::fastdds::dds::Topic* topic = FindOrCreateTopic<PubSubType>(e.participant, name);
+  if (topic == nullptr) return nullptr;
+  eprosima::fastdds::dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
+  set_qos(&qos);
+  return e.publisher->create_datawriter(topic, qos);
+}
+
+// The same for a reader, with an optional listener.
+template <typename PubSubType, typename SetQos>
+eprosima::fastdds::dds::DataReader* CreateReader(DdsParticipant::Entities& e, const char* name, SetQos set_qos,
+                                                 eprosima::fastdds::dds::DataReaderListener* listener = nullptr) {
+  eprosima::fastdds::dds::Topic* topic = FindOrCreateTopic<PubSubType>(e.participant, name);
+  if (topic == nullptr) return nullptr;
+  eprosima::fastdds::dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
+  set_qos(&qos);
+  return e.subscriber->create_datareader(topic, qos, listener);
 }
 
 // RELIABLE + KEEP_ALL bounded to `max_samples`: a full history makes write() block (and

@@ -1,8 +1,5 @@
 #include "common/transport/episode_stats_channel.h"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <cmath>
@@ -18,10 +15,11 @@ namespace {
 
 constexpr char kTopic[] = "lsnav_episode_stats";
 constexpr int kMaxQueued = 256;
+using StatsType = lsnav::dds::EpisodeStatsPubSubType;
 
-
-dds::Topic* StatsTopic(dds::DomainParticipant* participant) {
-  return FindOrCreateTopic<lsnav::dds::EpisodeStatsPubSubType>(participant, kTopic);
+template <typename Qos>
+void NothingLost(Qos* qos) {
+  ReliableKeepAll(qos, kMaxQueued);
 }
 
 }  // namespace
@@ -38,11 +36,8 @@ EpisodeStatsPublisher::~EpisodeStatsPublisher() = default;  // the participant d
 
 std::unique_ptr<EpisodeStatsPublisher> EpisodeStatsPublisher::Create(DdsParticipant* participant, uint32_t actor_id,
                                                                      std::string* error) {
-  auto& e = participant->entities();
-  dds::Topic* topic = StatsTopic(e.participant);
-  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
-  ReliableKeepAll(&qos, kMaxQueued);
-  dds::DataWriter* writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
+  dds::DataWriter* writer =
+      CreateWriter<StatsType>(participant->entities(), kTopic, NothingLost<dds::DataWriterQos>);
   if (writer == nullptr) {
     *error = "transport: cannot create the episode-stats writer";
     return nullptr;
@@ -132,14 +127,10 @@ EpisodeStatsSubscriber::~EpisodeStatsSubscriber() {
 
 std::unique_ptr<EpisodeStatsSubscriber> EpisodeStatsSubscriber::Create(DdsParticipant* participant, Sink sink,
                                                                        std::string* error) {
-  auto& e = participant->entities();
   auto impl = std::make_unique<Impl>();
   impl->experiment_id = participant->experiment_id();
   impl->sink = std::move(sink);
-  dds::Topic* topic = StatsTopic(e.participant);
-  dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
-  ReliableKeepAll(&qos, kMaxQueued);
-  impl->reader = topic ? e.subscriber->create_datareader(topic, qos, impl.get()) : nullptr;
+  impl->reader = CreateReader<StatsType>(participant->entities(), kTopic, NothingLost<dds::DataReaderQos>, impl.get());
   if (impl->reader == nullptr) {
     *error = "transport: cannot create the episode-stats reader";
     return nullptr;

@@ -1,8 +1,5 @@
 #include "common/transport/sequence_channel.h"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <algorithm>
@@ -30,13 +27,8 @@ constexpr auto kProgressMinPeriod = std::chrono::milliseconds(20);
 constexpr auto kProgressHeartbeat = std::chrono::milliseconds(250);
 constexpr auto kLearnerSilence = std::chrono::seconds(2);
 
-dds::Topic* SequenceTopic(dds::DomainParticipant* participant) {
-  return FindOrCreateTopic<lsnav::dds::SequenceSamplePubSubType>(participant, kTopic);
-}
-
-dds::Topic* ProgressTopic(dds::DomainParticipant* participant) {
-  return FindOrCreateTopic<lsnav::dds::IngestProgressPubSubType>(participant, kProgressTopic);
-}
+using SequenceType = lsnav::dds::SequenceSamplePubSubType;
+using ProgressType = lsnav::dds::IngestProgressPubSubType;
 
 // Progress is a running count, so only the newest matters: KEEP_LAST 1, reliable.
 template <typename Qos>
@@ -115,15 +107,10 @@ std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* par
   impl->actor_id = actor_id;
   impl->session = participant->session();
   impl->max_in_flight = max_in_flight;
-  dds::Topic* topic = SequenceTopic(e.participant);
-  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
   // Credit bounds what is unacknowledged to max_in_flight, so this never blocks.
-  ReliableKeepAll(&qos, std::max(max_in_flight, 1));
-  impl->writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
-  dds::Topic* progress_topic = ProgressTopic(e.participant);
-  dds::DataReaderQos progress_qos = e.subscriber->get_default_datareader_qos();
-  NewestProgress(&progress_qos);
-  impl->progress = progress_topic ? e.subscriber->create_datareader(progress_topic, progress_qos, impl.get()) : nullptr;
+  impl->writer = CreateWriter<SequenceType>(
+      e, kTopic, [max_in_flight](dds::DataWriterQos* qos) { ReliableKeepAll(qos, std::max(max_in_flight, 1)); });
+  impl->progress = CreateReader<ProgressType>(e, kProgressTopic, NewestProgress<dds::DataReaderQos>, impl.get());
   if (impl->writer == nullptr || impl->progress == nullptr) {
     *error = "transport: cannot create the sequence writer";
     return nullptr;
@@ -273,14 +260,8 @@ std::unique_ptr<SequenceSubscriber> SequenceSubscriber::Create(DdsParticipant* p
   impl->experiment_id = participant->experiment_id();
   impl->learner_session = participant->session();
   impl->shape = shape;
-  dds::Topic* topic = SequenceTopic(e.participant);
-  dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
-  ReliableKeepAll(&qos, kReaderCapacity);
-  impl->reader = topic ? e.subscriber->create_datareader(topic, qos) : nullptr;
-  dds::Topic* progress_topic = ProgressTopic(e.participant);
-  dds::DataWriterQos progress_qos = e.publisher->get_default_datawriter_qos();
-  NewestProgress(&progress_qos);
-  impl->progress = progress_topic ? e.publisher->create_datawriter(progress_topic, progress_qos) : nullptr;
+  impl->reader = CreateReader<SequenceType>(e, kTopic, [](dds::DataReaderQos* qos) { ReliableKeepAll(qos, kReaderCapacity); });
+  impl->progress = CreateWriter<ProgressType>(e, kProgressTopic, NewestProgress<dds::DataWriterQos>);
   if (impl->reader == nullptr || impl->progress == nullptr) {
     *error = "transport: cannot create the sequence reader";
     return nullptr;

@@ -1,8 +1,5 @@
 #include "common/transport/weights_channel.h"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <chrono>
@@ -24,9 +21,7 @@ int64_t RealtimeNanoseconds() {
       .count();
 }
 
-dds::Topic* WeightsTopic(dds::DomainParticipant* participant) {
-  return FindOrCreateTopic<lsnav::dds::WeightsPubSubType>(participant, kTopic);
-}
+using WeightsType = lsnav::dds::WeightsPubSubType;
 
 template <typename Qos>
 void LatestOnly(Qos* qos) {
@@ -50,14 +45,12 @@ WeightsPublisher::~WeightsPublisher() = default;  // the participant deletes its
 
 std::unique_ptr<WeightsPublisher> WeightsPublisher::Create(DdsParticipant* participant, uint64_t layout_hash,
                                                            std::string* error) {
-  auto& e = participant->entities();
-  dds::Topic* topic = WeightsTopic(e.participant);
-  dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
-  LatestOnly(&qos);
-  // A joining actor is served on the writer's heartbeat; the default 3 s period made a
-  // restarted actor wait ~1.5 s for its first weights (measured).
-  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100 * 1000 * 1000);
-  dds::DataWriter* writer = topic ? e.publisher->create_datawriter(topic, qos) : nullptr;
+  dds::DataWriter* writer = CreateWriter<WeightsType>(participant->entities(), kTopic, [](dds::DataWriterQos* qos) {
+    LatestOnly(qos);
+    // A joining actor is served on the writer's heartbeat; the default 3 s period made a
+    // restarted actor wait ~1.5 s for its first weights (measured).
+    qos->reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100 * 1000 * 1000);
+  });
   if (writer == nullptr) {
     *error = "transport: cannot create the weights writer";
     return nullptr;
@@ -144,10 +137,7 @@ std::unique_ptr<WeightsSubscriber> WeightsSubscriber::Create(DdsParticipant* par
   impl->experiment_id = participant->experiment_id();
   impl->layout_hash = layout_hash;
   impl->num_floats = num_floats;
-  dds::Topic* topic = WeightsTopic(e.participant);
-  dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
-  LatestOnly(&qos);
-  impl->reader = topic ? e.subscriber->create_datareader(topic, qos, impl.get()) : nullptr;
+  impl->reader = CreateReader<WeightsType>(e, kTopic, LatestOnly<dds::DataReaderQos>, impl.get());
   if (impl->reader == nullptr) {
     *error = "transport: cannot create the weights reader";
     return nullptr;
