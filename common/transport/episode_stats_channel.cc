@@ -74,6 +74,12 @@ bool EpisodeStatsPublisher::Publish(const proto::EpisodeRecord& r, uint64_t poli
   return impl_->writer->write(&s);
 }
 
+int EpisodeStatsPublisher::matched() const {
+  dds::PublicationMatchedStatus status;
+  impl_->writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
 struct EpisodeStatsSubscriber::Impl : public dds::DataReaderListener {
   void on_data_available(dds::DataReader* reader) override {
     lsnav::dds::EpisodeStats s;

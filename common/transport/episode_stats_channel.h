@@ -20,6 +20,8 @@ class EpisodeStatsPublisher {
                                                        std::string* error);
   ~EpisodeStatsPublisher();
   bool Publish(const proto::EpisodeRecord& record, uint64_t policy_version);
+  // Readers currently matched (records written with none are not kept for later).
+  int matched() const;
 
  private:
   struct Impl;

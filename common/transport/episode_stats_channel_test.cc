@@ -53,6 +53,7 @@ TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
   auto publisher = EpisodeStatsPublisher::Create(actor.get(), 3, &error);
   ASSERT_NE(subscriber, nullptr) << error;
   ASSERT_NE(publisher, nullptr) << error;
+  ASSERT_TRUE(WaitFor([&] { return publisher->matched() > 0; }));
   ASSERT_TRUE(publisher->Publish(Record(proto::SUCCESS, 120), 50));
   proto::EpisodeRecord nan = Record(proto::LOST, 10);
   nan.set_episode_return(std::nan(""));
