@@ -129,8 +129,6 @@ std::unique_ptr<DistributedActor> DistributedActor::Create(const proto::Experime
   impl->status_path = status_path;
   impl->status.set_actor_id(identity.actor_id);
   impl->status.set_seconds_to_first_weights(-1);
-  const auto map = env::NavMap::Load(config.simulator().map(), config, error);
-  if (map == nullptr) return nullptr;
   const std::string name = "lsnav-actor-" + std::to_string(identity.actor_id);
   impl->participant = common::DdsParticipant::Create(config.transport(), config.experiment_id(), name, error);
   if (impl->participant == nullptr) return nullptr;
@@ -144,6 +142,10 @@ std::unique_ptr<DistributedActor> DistributedActor::Create(const proto::Experime
   if (impl->sequences == nullptr) return nullptr;
   impl->stats = common::EpisodeStatsPublisher::Create(impl->participant.get(), identity.actor_id, error);
   if (impl->stats == nullptr) return nullptr;
+  // The map after the transport: discovery and the late-joiner weights arrive while it
+  // loads (~0.2 s of a restarted actor's start).
+  const auto map = env::NavMap::Load(config.simulator().map(), config, error);
+  if (map == nullptr) return nullptr;
   impl->backlog = SequenceBacklog(config.actor().max_backlog_sequences());
   Impl* self = impl.get();
   impl->runner = std::make_unique<EnvRunner>(

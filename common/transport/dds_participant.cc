@@ -13,6 +13,12 @@ namespace lsnav::common {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
 
+namespace {
+// The RTPS port mapping leaves room for ids 0..119 per domain.
+constexpr int kMaxParticipantId = 119;
+constexpr int kParticipantIdAttempts = 8;
+}  // namespace
+
 DdsParticipant::DdsParticipant(std::unique_ptr<Entities> entities, std::string experiment_id)
     : entities_(std::move(entities)), experiment_id_(std::move(experiment_id)),
       session_((static_cast<uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}()) {}
@@ -25,10 +31,13 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
   eprosima::fastdds::dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(name);
   // A peer that dies without saying goodbye (SIGKILL) is dropped after the lease; the
-  // default 20 s would keep actors writing to a dead learner for that long.
-  qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(4, 0);
-  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
-      eprosima::fastrtps::Duration_t(1, 0);
+  // default 20 s would keep actors writing to a dead learner for that long. A restarted
+  // actor was matched only at the learner's next periodic announcement (measured: ~1 s
+  // after start with a 1 s period), hence announcements every 250 ms: a few small
+  // packets per second per process.
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(4, 0);
+  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(0, 250 * 1000 * 1000);
   qos.transport().use_builtin_transports = false;
   if (options.kind() != proto::UDP_ONLY) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
@@ -47,7 +56,20 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
   // DDS's hands. (Where multicast is blocked, e.g. between some hosts.)
   if (!options.discovery_server().empty()) setenv("ROS_DISCOVERY_SERVER", options.discovery_server().c_str(), 1);
   auto entities = std::make_unique<Entities>();
-  entities->participant = factory->create_participant(options.domain_id(), qos);
+  // A random participant id rather than the lowest free one: a process restarted after
+  // SIGKILL would otherwise take the dead one's id and its shared-memory port, which the
+  // peers keep writing to until the dead one's lease ends (measured: a restarted actor
+  // got weights 2.2 s after spawn instead of 0.8 s). A taken id fails; try another.
+  // Shared memory alone discovers through the low ids' well-known ports, so it keeps them.
+  std::mt19937 pick(std::random_device{}());
+  const int attempts = options.kind() == proto::SHM_ONLY ? 0 : kParticipantIdAttempts;
+  for (int attempt = 0; attempt < attempts && entities->participant == nullptr; ++attempt) {
+    qos.wire_protocol().participant_id = std::uniform_int_distribution<int>(0, kMaxParticipantId)(pick);
+    entities->participant = factory->create_participant(options.domain_id(), qos);
+  }
+  if (entities->participant == nullptr && attempts == 0) {
+    entities->participant = factory->create_participant(options.domain_id(), qos);
+  }
   if (entities->participant == nullptr) {
     *error = "transport: Fast DDS could not create a participant on domain " + std::to_string(options.domain_id());
     return nullptr;

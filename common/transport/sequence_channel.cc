@@ -119,6 +119,10 @@ std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* par
 }
 
 bool SequencePublisher::HasCredit() const {
+  // Progress can arrive before this writer has matched the learner's reader (endpoints
+  // match one by one); a sequence written then would reach nobody and its credit never
+  // come back (measured: a stalled actor in 3 runs of 8).
+  if (matched() == 0) return false;
   std::lock_guard<std::mutex> lock(impl_->mutex);
   if (!impl_->ever_heard) return false;
   return sent() < impl_->taken_base + impl_->taken + static_cast<uint64_t>(impl_->max_in_flight);

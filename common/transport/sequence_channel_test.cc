@@ -78,7 +78,7 @@ TEST(SequenceChannel, EverySentSequenceArrivesIntact) {
   ASSERT_NE(publisher, nullptr) << error;
   Drain drain(subscriber.get());
   for (int i = 1; i <= 300; ++i) {  // several credit windows
-    ASSERT_TRUE(WaitFor([&] { return publisher->HasCredit(); }));
+    ASSERT_TRUE(WaitFor([&] { return publisher->HasCredit(); })) << "sequence " << i << ", taken " << publisher->taken();
     ASSERT_TRUE(publisher->Publish(Valid(static_cast<float>(i))));
   }
   ASSERT_TRUE(publisher->Flush(std::chrono::seconds(5)));

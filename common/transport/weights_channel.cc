@@ -6,6 +6,8 @@
 #include <cmath>
 #include <mutex>
 
+#include <spdlog/spdlog.h>
+
 #include "common/transport/dds_entities.h"
 #include "lsnav/dds/weightsPubSubTypes.h"
 
@@ -82,6 +84,10 @@ int WeightsPublisher::matched() const {
 }
 
 struct WeightsSubscriber::Impl : public dds::DataReaderListener {
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
+    spdlog::debug("weights: {} learner(s) matched", status.current_count);
+  }
+
   void on_data_available(dds::DataReader* reader) override {
     lsnav::dds::Weights sample;
     dds::SampleInfo info;
