@@ -47,12 +47,7 @@ WeightsPublisher::~WeightsPublisher() = default;  // the participant deletes its
 
 std::unique_ptr<WeightsPublisher> WeightsPublisher::Create(DdsParticipant* participant, uint64_t layout_hash,
                                                            std::string* error) {
-  dds::DataWriter* writer = CreateWriter<WeightsType>(participant->entities(), kTopic, [](dds::DataWriterQos* qos) {
-    LatestOnly(qos);
-    // A joining actor is served on the writer's heartbeat; the default 3 s period made a
-    // restarted actor wait ~1.5 s for its first weights (measured).
-    qos->reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100 * 1000 * 1000);
-  });
+  dds::DataWriter* writer = CreateWriter<WeightsType>(participant->entities(), kTopic, LatestOnly<dds::DataWriterQos>);
   if (writer == nullptr) {
     *error = "transport: cannot create the weights writer";
     return nullptr;
