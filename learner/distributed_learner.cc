@@ -156,7 +156,10 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   for (const auto& [actor, count] : l.sequences->received()) (*summary->mutable_sequences_received())[std::to_string(actor)] = count;
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
   CopyCounts(l.stats->rejections().counts(), summary->mutable_episode_stats_rejected());
+  // Rates over the training time, not the drain that followed it.
   summary->set_sequences_per_s(l.Received() / train_seconds);
+  summary->set_updates_per_s((summary->updates() - summary->resumed_from_update()) / train_seconds);
+  summary->set_env_steps_per_s(summary->env_steps() / train_seconds);
   return l.run->WriteSummary(*summary, error);
 }
 

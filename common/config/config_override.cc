@@ -45,8 +45,10 @@ bool ApplyOverride(const std::string& assignment, Message* message, std::string*
     if (dot == std::string::npos) {
       // Clearing first makes a repeated override replace the list instead of appending.
       parent->GetReflection()->ClearField(parent, field);
-      const bool is_string = field->cpp_type() == FieldDescriptor::CPPTYPE_STRING;
-      const std::string text = name + ": " + (is_string ? Quoted(value) : value);
+      // A bare string is quoted for the user; a list or an already quoted string is text format.
+      const bool bare_string = field->cpp_type() == FieldDescriptor::CPPTYPE_STRING &&
+                               (value.empty() || (value.front() != '[' && value.front() != '"'));
+      const std::string text = name + ": " + (bare_string ? Quoted(value) : value);
       std::string parse_error;
       if (!MergeTextProto(text, "value", parent, &parse_error)) {
         *error = where + ": bad value '" + value + "' for " + walked + " (" +

@@ -34,6 +34,17 @@ TEST(ConfigOverride, StringsAndEnumsNeedNoQuotes) {
   EXPECT_EQ(config.localisation().pose_source(), proto::GROUND_TRUTH);
 }
 
+TEST(ConfigOverride, ARepeatedStringTakesOneBareValueOrAList) {
+  proto::ExperimentConfig config;
+  std::string error;
+  ASSERT_TRUE(ApplyOverride("transport.udp_interfaces=127.0.0.1", &config, &error)) << error;
+  ASSERT_EQ(config.transport().udp_interfaces_size(), 1);
+  EXPECT_EQ(config.transport().udp_interfaces(0), "127.0.0.1");
+  ASSERT_TRUE(ApplyOverride("transport.udp_interfaces=[\"10.0.0.1\", \"10.0.0.2\"]", &config, &error)) << error;
+  ASSERT_EQ(config.transport().udp_interfaces_size(), 2);
+  EXPECT_EQ(config.transport().udp_interfaces(1), "10.0.0.2");
+}
+
 TEST(ConfigOverride, UnknownFieldIsNamed) {
   proto::ExperimentConfig config;
   std::string error;
