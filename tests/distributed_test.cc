@@ -131,6 +131,26 @@ TEST_F(Distributed, TrainRunsALearnerAndTwoActorsAndEverySequenceSentIsReceived)
   }
 }
 
+TEST_F(Distributed, TrainStopsCleanlyOnSigintAndStillLosesNoSequence) {
+  std::vector<std::string> args = {LSNAV_BIN, "train", "--config", "configs/paper.textproto", "--actors", "2",
+                                   "--minutes", "5", "--out", dir_};
+  for (const auto& a : Overrides(experiment_)) args.push_back(a);
+  ChildProcess* train = Spawn("train", args, "train.log");
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().updates() > 100; }, 60)) << Log("train.log");
+  train->Signal(SIGINT);
+  ASSERT_TRUE(train->WaitFor(30)) << Log("train.log");
+  EXPECT_TRUE(train->exited_cleanly()) << train->DescribeExit() << "\n" << Log("train.log");
+  const std::string log = Log("train.log");
+  EXPECT_NE(log.find("stopping: forwarding the signal"), std::string::npos) << log;
+  EXPECT_NE(log.find("actor 1 exited with code 0"), std::string::npos) << log;
+  EXPECT_NE(log.find("learner exited with code 0"), std::string::npos) << log;
+  proto::TrainingSummary summary;
+  ASSERT_TRUE(common::ReadJsonFile(dir_ + "/summary.json", &summary));
+  for (const std::string id : {"0", "1"}) {
+    EXPECT_EQ(summary.sequences_sent().at(id), summary.sequences_received().at(id)) << "actor " << id;
+  }
+}
+
 TEST_F(Distributed, AKilledActorRestartsActingWithCurrentWeightsWithinTwoSeconds) {
   Learner({});
   Actor(0, 2);
