@@ -11,6 +11,7 @@
 
 #include "cli/distributed_training.h"
 #include "cli/inprocess_training.h"
+#include "common/math/statistics.h"
 
 namespace lsnav::cli {
 namespace {
@@ -19,13 +20,6 @@ double SelfCpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec * 1e-6;
-}
-
-double Percentile(std::vector<double> values, double q) {
-  if (values.empty()) return -1;
-  std::sort(values.begin(), values.end());
-  const size_t rank = static_cast<size_t>(std::ceil(q * values.size()));
-  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
 }  // namespace
@@ -77,8 +71,8 @@ bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, prot
     std::vector<double> latencies;
     for (const auto& status : run.actors) latencies.insert(latencies.end(), status.weights_latency_ms().begin(),
                                                            status.weights_latency_ms().end());
-    r->set_weights_latency_p50_ms(Percentile(latencies, 0.5));
-    r->set_weights_latency_p99_ms(Percentile(latencies, 0.99));
+    r->set_weights_latency_p50_ms(common::Quantile(latencies, 0.5));
+    r->set_weights_latency_p99_ms(common::Quantile(latencies, 0.99));
     r->set_weights_latency_samples(static_cast<int>(latencies.size()));
   }
   r->set_dds_over_inprocess(r->env_steps_per_s() / r->inprocess_env_steps_per_s());

@@ -8,6 +8,7 @@ add_library(lsnav_common STATIC
   config/text_proto_file.cc
   io/output_file.cc
   logging/process_logger.cc
+  math/statistics.cc
   nn/eigen_q_network.cc
   rl/sequence_builder.cc
   nn/network_layout.cc
@@ -33,5 +34,5 @@ lsnav_add_test(transport_test
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/text_proto_file_test.cc
-          rl/sequence_builder_test.cc
+          math/statistics_test.cc rl/sequence_builder_test.cc
   LIBS lsnav_common)

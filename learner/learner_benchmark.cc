@@ -6,6 +6,7 @@
 #include <chrono>
 #include <random>
 
+#include "common/math/statistics.h"
 #include "common/nn/eigen_q_network.h"
 #include "learner/q_network.h"
 #include "learner/replay/recurrent_replay.h"
@@ -15,11 +16,6 @@ namespace lsnav::learner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double Median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 double Micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
@@ -79,8 +75,8 @@ proto::LearnerBenchmark RunLearnerBenchmark(const proto::ExperimentConfig& confi
   result.set_batch_size(config.learner().batch_size());
   result.set_sequence_length(config.replay().sequence_length());
   result.set_burn_in(config.replay().burn_in());
-  result.set_update_ms(Median(full));
-  result.set_bare_update_ms(Median(bare));
+  result.set_update_ms(common::Median(full));
+  result.set_bare_update_ms(common::Median(bare));
   result.set_overhead_ratio(result.update_ms() / result.bare_update_ms());
   result.set_trained_steps_per_s(config.learner().batch_size() *
                                  (config.replay().sequence_length() - config.replay().burn_in()) /
@@ -107,8 +103,8 @@ proto::LearnerBenchmark RunLearnerBenchmark(const proto::ExperimentConfig& confi
     eigen_us.push_back(Micros(t0, t1));
     torch_us.push_back(Micros(t1, t2));
   }
-  result.set_inference_us_eigen(Median(eigen_us));
-  result.set_inference_us_torch(Median(torch_us));
+  result.set_inference_us_eigen(common::Median(eigen_us));
+  result.set_inference_us_torch(common::Median(torch_us));
   return result;
 }
 

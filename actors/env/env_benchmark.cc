@@ -6,6 +6,7 @@
 
 #include "actors/env/baseline_policies.h"
 #include "actors/env/nav_env.h"
+#include "common/math/statistics.h"
 
 namespace lsnav::actors::env {
 
@@ -34,13 +35,12 @@ bool RunEnvBenchmark(const proto::ExperimentConfig& config, int steps, proto::En
     }
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  std::nth_element(step_us.begin(), step_us.begin() + step_us.size() / 2, step_us.end());
   result->set_map(map->map().name());
   result->set_steps(steps);
   result->set_action_repeat(config.env().action_repeat());
   result->set_env_steps_per_s(steps / seconds);
   result->set_scans_per_s(steps * config.env().action_repeat() / seconds);
-  result->set_step_us(step_us[step_us.size() / 2]);
+  result->set_step_us(common::Median(step_us));
   result->set_episodes(episodes);
   return true;
 }

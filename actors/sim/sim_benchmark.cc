@@ -9,6 +9,7 @@
 #include "actors/sim/map_loader.h"
 #include "actors/sim/pose_sampler.h"
 #include "actors/sim/world.h"
+#include "common/math/statistics.h"
 
 namespace lsnav::actors::sim {
 namespace {
@@ -17,11 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double Micros(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::micro>(to - from).count();
-}
-
-double Median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -73,10 +69,10 @@ bool RunSimBenchmark(const proto::ExperimentConfig& config, int iterations,
   }
   result->set_map(map.name());
   result->set_iterations(iterations);
-  result->set_physics_step_us(Median(physics));
-  result->set_scan_us(Median(own));
-  result->set_box2d_scan_us(Median(box2d));
-  result->set_step_and_scan_us(Median(both));
+  result->set_physics_step_us(common::Median(physics));
+  result->set_scan_us(common::Median(own));
+  result->set_box2d_scan_us(common::Median(box2d));
+  result->set_step_and_scan_us(common::Median(both));
   result->set_steps_per_s(1e6 / result->step_and_scan_us());
   result->set_box2d_over_own_scan_ratio(result->box2d_scan_us() / result->scan_us());
   result->set_num_samples(num_samples);

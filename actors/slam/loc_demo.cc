@@ -13,6 +13,7 @@
 #include "actors/slam/localiser.h"
 #include "actors/slam/scripted_robot.h"
 #include "actors/slam/waypoint_driver.h"
+#include "common/math/statistics.h"
 #include "common/plot/line_chart.h"
 
 namespace lsnav::actors::slam {
@@ -23,12 +24,6 @@ constexpr int kSettleSteps = 30;      // room error statistics skip the first st
 constexpr double kLoopRadius = 0.8;   // metres
 constexpr double kTurnNoise = 0.05;   // rad/s
 constexpr double kMouthMargin = 1.0;  // metres: alarms nearer the mouth are early warnings
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::min<double>(v.size() - 1, std::floor(q * v.size())))];
-}
 
 std::vector<Eigen::Vector2d> Script(const proto::Scenario& scenario) {
   const Eigen::Vector2d centre(scenario.start().x(), scenario.start().y());
@@ -74,13 +69,13 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
     }
   }
   auto ratio = [](const std::vector<double>& corridor, const std::vector<double>& room) {
-    return std::pow(10.0, Quantile(corridor, 0.5) - Quantile(room, 0.5));
+    return std::pow(10.0, common::Quantile(corridor, 0.5) - common::Quantile(room, 0.5));
   };
   s.set_det_ratio(ratio(feat_log, room_log));
   s.set_det_ratio_map_gradient(ratio(feat_mg, room_mg));
   s.set_det_ratio_point_to_line(ratio(feat_pl, room_pl));
-  s.set_room_median_log10_det(Quantile(room_log, 0.5));
-  s.set_featureless_median_log10_det(Quantile(feat_log, 0.5));
+  s.set_room_median_log10_det(common::Quantile(room_log, 0.5));
+  s.set_featureless_median_log10_det(common::Quantile(feat_log, 0.5));
   s.set_flagged_fraction(feat_log.empty() ? 0 : static_cast<double>(flagged) / feat_log.size());
   s.set_room_false_alarms(false_alarms);
   s.set_steps_to_threshold(s.detection_step() >= 0 && s.featureless_step() >= 0
@@ -88,7 +83,7 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
                                : 1 << 30);
   s.set_error_at_detection_m(s.detection_step() >= 0 ? run->steps[s.detection_step()].position_error : -1);
   s.set_room_max_error_m(room_errors.empty() ? 0 : *std::max_element(room_errors.begin(), room_errors.end()));
-  s.set_room_p95_error_m(Quantile(room_errors, 0.95));
+  s.set_room_p95_error_m(common::Quantile(room_errors, 0.95));
   s.set_final_error_m(run->steps.empty() ? 0 : run->steps.back().position_error);
 }
 

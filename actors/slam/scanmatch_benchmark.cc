@@ -5,18 +5,9 @@
 #include <vector>
 
 #include "actors/slam/localisation_drive.h"
+#include "common/math/statistics.h"
 
 namespace lsnav::actors::slam {
-namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
 bool RunScanMatchBenchmark(const proto::ExperimentConfig& config, int scans,
                            proto::ScanMatchBenchmark* result, std::string* error) {
   std::vector<double> match, update, covariance, total;
@@ -38,9 +29,9 @@ bool RunScanMatchBenchmark(const proto::ExperimentConfig& config, int scans,
   }
   result->set_scans(static_cast<int>(total.size()));
   result->set_map_updates(static_cast<int>(update.size()));
-  result->set_match_us(Median(match));
-  result->set_update_us(Median(update));
-  result->set_covariance_us(Median(covariance));
+  result->set_match_us(common::Median(match));
+  result->set_update_us(common::Median(update));
+  result->set_covariance_us(common::Median(covariance));
   result->set_amortised_us(std::accumulate(total.begin(), total.end(), 0.0) / total.size());
   result->set_worst_us(*std::max_element(total.begin(), total.end()));
   return true;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "actors/slam/localisation_drive.h"
+#include "common/math/statistics.h"
 
 namespace lsnav::actors::slam {
 namespace {
@@ -21,11 +22,6 @@ double DistanceToUnsafe(const sim::MapGeometry& geometry, const Eigen::Vector2d&
     best = std::min(best, std::hypot(dx, dy));
   }
   return best;
-}
-
-double Quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0;
-  return sorted[std::min(sorted.size() - 1, static_cast<size_t>(q * sorted.size()))];
 }
 
 double FractionAtLeast(const std::vector<double>& sorted, double threshold) {
@@ -79,8 +75,8 @@ bool CalibrateThreshold(const proto::ExperimentConfig& config, const std::string
   report->set_steps_outside_unsafe(static_cast<int>(outside.size()));
   report->set_steps_far_outside(static_cast<int>(far_outside.size()));
   for (double q : {0.05, 0.25, 0.5, 0.75, 0.95, 0.99}) {
-    report->add_log10_det_quantiles_inside(Quantile(inside, q));
-    report->add_log10_det_quantiles_outside(Quantile(outside, q));
+    report->add_log10_det_quantiles_inside(common::Quantile(inside, q));
+    report->add_log10_det_quantiles_outside(common::Quantile(outside, q));
   }
   report->set_roc_auc(RocAuc(inside, outside));
   report->set_max_false_alarm_rate(max_false_alarm_rate);
