@@ -12,6 +12,10 @@
 
 namespace lsnav::cli {
 
+double CpuSeconds(const rusage& usage) {
+  return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec * 1e-6;
+}
+
 std::unique_ptr<ChildProcess> ChildProcess::Spawn(const std::string& name, const std::vector<std::string>& argv,
                                                   const std::string& log_path, std::string* error) {
   std::vector<char*> args;
@@ -60,8 +64,7 @@ bool ChildProcess::Running() {
   if (::wait4(pid_, &status, WNOHANG, &usage) != pid_) return true;
   exited_ = true;
   code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-  cpu_seconds_ = usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec +
-                 usage.ru_stime.tv_usec * 1e-6;
+  cpu_seconds_ = CpuSeconds(usage);
   return false;
 }
 

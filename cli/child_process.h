@@ -6,7 +6,12 @@
 #include <string>
 #include <vector>
 
+struct rusage;
+
 namespace lsnav::cli {
+
+// User + system seconds of a getrusage()/wait4() report.
+double CpuSeconds(const rusage& usage);
 
 // A child process of the launcher: spawned with fork/exec, signalled, reaped with its
 // CPU time. Not thread-safe.

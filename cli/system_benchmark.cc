@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli/child_process.h"
 #include "cli/distributed_training.h"
 #include "cli/inprocess_training.h"
 #include "common/math/statistics.h"
@@ -19,7 +20,7 @@ namespace {
 double SelfCpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec * 1e-6;
+  return CpuSeconds(usage);
 }
 
 }  // namespace

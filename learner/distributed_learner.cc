@@ -4,10 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <mutex>
+#include <type_traits>
 #include <thread>
 
 #include "common/cli/json_output.h"
+#include "common/math/wall_clock.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
@@ -19,13 +20,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kTake = std::chrono::milliseconds(100);
 
-double RealtimeSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-template <typename Map>
-void CopyCounts(const std::map<std::string, int64_t>& from, Map* to) {
-  for (const auto& [key, count] : from) (*to)[key] = count;
+template <typename Key, typename Map>
+void CopyCounts(const std::map<Key, int64_t>& from, Map* to) {
+  for (const auto& [key, count] : from) {
+    if constexpr (std::is_same_v<Key, std::string>) {
+      (*to)[key] = count;
+    } else {
+      (*to)[std::to_string(key)] = count;  // actor ids, as JSON object keys
+    }
+  }
 }
 
 }  // namespace
@@ -64,7 +67,7 @@ struct DistributedLearner::Impl {
     status.set_updates(run->updates());
     status.set_weights_version(run->weights_version());
     status.set_episodes(run->episodes());
-    for (const auto& [actor, count] : sequences->received()) (*status.mutable_sequences_received())[std::to_string(actor)] = count;
+    CopyCounts(sequences->received(), status.mutable_sequences_received());
     CopyCounts(sequences->rejections().counts(), status.mutable_sequences_rejected());
     status.set_wall_seconds(run->seconds());
     status.set_success_rate_last_100(run->success_rate());
@@ -96,7 +99,7 @@ std::unique_ptr<DistributedLearner> DistributedLearner::Create(const proto::Expe
       config, out_dir, resume,
       [self](uint64_t version, const std::vector<float>& w) {
         if (!self->weights->Publish(version, w)) spdlog::warn("weights v{} were not published", version);
-        self->weights_published_at = RealtimeSeconds();
+        self->weights_published_at = common::WallClockSeconds();
       },
       error);
   if (impl->run == nullptr) return nullptr;
@@ -153,7 +156,7 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   l.state = proto::LearnerStatus::DONE;
   l.WriteStatus();
   if (!l.run->Finish(summary, error)) return false;
-  for (const auto& [actor, count] : l.sequences->received()) (*summary->mutable_sequences_received())[std::to_string(actor)] = count;
+  CopyCounts(l.sequences->received(), summary->mutable_sequences_received());
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
   CopyCounts(l.stats->rejections().counts(), summary->mutable_episode_stats_rejected());
   // Rates over the training time, not the drain that followed it.

@@ -259,11 +259,8 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   curve.AddSeries("success", s_->curve_seconds, s_->curve_success, "#2e9e44");
   curve.AddSeries("lost", s_->curve_seconds, s_->curve_lost, "#d62728");
   curve.AddHorizontal("90%", 0.9, "#000000");
-  if (!common::WriteFileAtomically(s_->out_dir + "/curve.svg",
-                                   common::StackCharts({&curve}, "lsnav training on " + summary->map()), error)) {
-    return false;
-  }
-  return WriteSummary(*summary, error);
+  return common::WriteFileAtomically(s_->out_dir + "/curve.svg",
+                                     common::StackCharts({&curve}, "lsnav training on " + summary->map()), error);
 }
 
 bool TrainingRun::WriteSummary(const proto::TrainingSummary& summary, std::string* error) const {

@@ -51,10 +51,10 @@ class TrainingRun {
   void RunUntil(const TrainingBudget& budget, const std::atomic<bool>& stop, const std::function<std::string()>& extra);
   // Ends training: no more updates, Insert() fails at once. Idempotent.
   void Stop();
-  // After Stop(): the final checkpoint, curve.svg and summary.json (rates from the
-  // records on disk), and `summary` filled for the caller to extend.
+  // After Stop(): the final checkpoint and curve.svg, and `summary` filled (rates from
+  // the records on disk) for the caller to extend and then write with WriteSummary.
   bool Finish(proto::TrainingSummary* summary, std::string* error);
-  // Rewrites summary.json, after the caller has added to it.
+  // Writes summary.json.
   bool WriteSummary(const proto::TrainingSummary& summary, std::string* error) const;
 
   bool stopped() const;

@@ -18,6 +18,7 @@
 #include "cli/child_process.h"
 #include "common/cli/json_output.h"
 #include "common/config/experiment_config.h"
+#include "common/math/wall_clock.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/transport_test_util.h"
 #include "lsnav/proto/bench.pb.h"
@@ -42,8 +43,6 @@ std::vector<std::string> Overrides(const std::string& experiment) {
   return {"--set", "transport.udp_interfaces=127.0.0.1", "--set", "transport.domain_id=" + std::to_string(kDomain),
           "--set", "experiment_id=" + experiment};
 }
-
-double Now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 class Distributed : public ::testing::Test {
  protected:
@@ -165,7 +164,7 @@ TEST_F(Distributed, AKilledActorRestartsActingWithCurrentWeightsWithinTwoSeconds
   std::filesystem::remove(ActorStatusPath(1));
 
   const uint64_t current = LearnerStatus().weights_version();
-  const double spawned = Now();
+  const double spawned = common::WallClockSeconds();
   Actor(1, 2);
   ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).weights_applied() > 0; }, 10)) << Log("actor_1.log");
   const proto::ActorStatus restarted = ActorStatus(1);
@@ -198,7 +197,7 @@ TEST_F(Distributed, AKilledLearnerResumesFromItsCheckpointAndServesTheSameActors
   ASSERT_NE(at, std::string::npos) << log;
   const int64_t resumed_from = std::stoll(log.substr(at + 10));
   EXPECT_GT(resumed_from, 0);
-  const uint64_t applied_before = ActorStatus(0).weights_applied();
+  const int64_t applied_before = ActorStatus(0).weights_applied();
   // The same actor processes, never restarted, are taken from and sent weights again.
   ASSERT_TRUE(common::WaitFor(
       [&] {

@@ -9,6 +9,7 @@
 #include "actors/actor/exploration.h"
 #include "actors/actor/sequence_backlog.h"
 #include "common/cli/json_output.h"
+#include "common/math/wall_clock.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
@@ -24,10 +25,6 @@ constexpr size_t kLatencySamples = 1000;
 constexpr double kPublishBurst = 8;    // sequences the pacing lets out at once
 constexpr auto kFlushTimeout = std::chrono::seconds(3);
 constexpr auto kAlonePause = std::chrono::milliseconds(20);
-
-double RealtimeSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -55,7 +52,7 @@ struct DistributedActor::Impl {
     common::ReceivedWeights received;
     if (!weights->TakeNewer(&received)) return false;
     runner->SetWeights(received.version, received.values);
-    const double now = RealtimeSeconds();
+    const double now = common::WallClockSeconds();
     status.set_weights_version(received.version);
     status.set_weights_applied(status.weights_applied() + 1);
     status.set_weights_applied_at(now);

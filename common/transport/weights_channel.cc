@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/math/wall_clock.h"
 #include "common/transport/dds_entities.h"
 #include "lsnav/dds/weightsPubSubTypes.h"
 
@@ -17,11 +18,6 @@ namespace dds = eprosima::fastdds::dds;
 namespace {
 
 constexpr char kTopic[] = "lsnav_weights";
-
-int64_t RealtimeNanoseconds() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 using WeightsType = lsnav::dds::WeightsPubSubType;
 
@@ -66,7 +62,7 @@ bool WeightsPublisher::Publish(uint64_t version, const std::vector<float>& weigh
   sample.schema_version(kSchemaVersion);
   sample.session(impl_->session);
   sample.version(version);
-  sample.publish_time_ns(RealtimeNanoseconds());
+  sample.publish_time_ns(WallClockNanoseconds());
   sample.layout_hash(impl_->layout_hash);
   sample.values(weights);
   return impl_->writer->write(&sample);
