@@ -180,10 +180,10 @@ int SequencePublisher::matched() const {
 struct SequenceSubscriber::Impl {
   // Validates `s`; false (and counted) if it must not be trusted.
   bool Accept(const lsnav::dds::SequenceSample& s) {
-    const std::string who = "actor " + std::to_string(s.actor_id()) + " #" + std::to_string(s.sequence_number());
     const size_t length = shape.length, obs = shape.observation_size, hidden = shape.hidden_size;
     auto reject = [&](const char* reason) {
-      rejections.Reject(reason, who);
+      // Named only on rejection: this runs for every sample.
+      rejections.Reject(reason, "actor " + std::to_string(s.actor_id()) + " #" + std::to_string(s.sequence_number()));
       return false;
     };
     if (s.experiment_id() != experiment_id) return reject("experiment_id");
