@@ -16,28 +16,33 @@ target_link_libraries(lsnav_sim PUBLIC lsnav_common Eigen3::Eigen PRIVATE box2d:
 
 # Localisation: occupancy grid, Hector-style scan matcher, eq. 7 covariance, demo tools.
 add_library(lsnav_slam STATIC
+  slam/detection_metrics.cc
+  slam/drift_label.cc
   slam/loc_demo.cc
   slam/localisation_drive.cc
   slam/localiser.cc
+  slam/lost_detector.cc
   slam/occupancy_grid.cc
   slam/point_to_line.cc
   slam/pose_covariance.cc
   slam/scan_matcher.cc
   slam/scanmatch_benchmark.cc
   slam/scripted_robot.cc
-  slam/threshold_calibration.cc
   slam/waypoint_driver.cc)
 target_link_libraries(lsnav_slam PUBLIC lsnav_sim lsnav_common Eigen3::Eigen)
 
 lsnav_add_test(slam_test
   SOURCES slam/occupancy_grid_test.cc slam/point_to_line_test.cc slam/pose_covariance_test.cc
-          slam/scan_matcher_test.cc
+          slam/scan_matcher_test.cc slam/lost_detector_test.cc slam/drift_label_test.cc
+          slam/detection_metrics_test.cc
   LIBS lsnav_slam)
 
 # The navigation task: eq. 8 rewards, outcomes, observations from the estimated pose.
 add_library(lsnav_env STATIC
   env/baseline_policies.cc
   env/env_benchmark.cc
+  env/health_calibration.cc
+  env/health_drive.cc
   env/nav_env.cc
   env/nav_map.cc
   env/observation.cc
@@ -51,6 +56,7 @@ add_library(lsnav_actor STATIC
   actor/distributed_actor.cc
   actor/env_runner.cc
   actor/exploration.cc
+  actor/greedy_q_policy.cc
   actor/sequence_backlog.cc)
 target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common PRIVATE lsnav_transport)
 

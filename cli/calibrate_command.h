@@ -4,7 +4,8 @@
 
 namespace lsnav::cli {
 
-// `lsnav calibrate`: suggests det_threshold from det C inside and outside unsafe regions.
+// `lsnav calibrate`: the candidate LOST signals against the drift label on ground-truth
+// drives, with the configured detector at its threshold and a suggested one.
 void AddCalibrateCommand(CLI::App* app, int* exit_code);
 
 }  // namespace lsnav::cli

@@ -36,14 +36,18 @@ int Run(const LocDemoFlags& flags) {
     std::printf("%s\n", common::ToJson(s).c_str());
     return 0;
   }
-  std::printf("%s, seed %llu, %s, threshold %.3g, %d steps\n", s.map().c_str(),
-              static_cast<unsigned long long>(s.seed()), s.covariance_model().c_str(), s.det_threshold(), s.steps());
-  std::printf("  corridor entry step %d, featureless from step %d, det C >= th at step %d (%+d)\n",
+  std::printf("%s, seed %llu, %s, %s threshold %.3g, %d steps\n", s.map().c_str(),
+              static_cast<unsigned long long>(s.seed()), s.covariance_model().c_str(), s.signal().c_str(),
+              s.threshold(), s.steps());
+  std::printf("  corridor entry step %d, featureless from step %d, LOST at step %d (%+d)\n",
               s.entry_step(), s.featureless_step(), s.detection_step(), s.steps_to_threshold());
   std::printf("  det ratio featureless/room: %.3g (map_gradient %.3g, point_to_line %.3g)\n", s.det_ratio(),
               s.det_ratio_map_gradient(), s.det_ratio_point_to_line());
   std::printf("  flagged %.1f%% of featureless steps, %d room false alarms\n", 100 * s.flagged_fraction(),
               s.room_false_alarms());
+  std::printf("  signal: room p99 %.3g, featureless median %.3g; threshold %.1fx above the room, %.1fx below "
+              "the corridor\n",
+              s.room_p99_signal(), s.featureless_median_signal(), s.margin_above_room(), s.margin_below_featureless());
   std::printf("  error: room max %.3f m, p95 %.3f m; at detection %.3f m; final %.2f m\n", s.room_max_error_m(),
               s.room_p95_error_m(), s.error_at_detection_m(), s.final_error_m());
   return 0;
@@ -53,7 +57,7 @@ int Run(const LocDemoFlags& flags) {
 
 void AddLocDemoCommand(CLI::App* app, int* exit_code) {
   auto flags = std::make_shared<LocDemoFlags>();
-  CLI::App* cmd = app->add_subcommand("locdemo", "Fig. 6: det C and pose error from a room into a corridor");
+  CLI::App* cmd = app->add_subcommand("locdemo", "Fig. 6: the LOST signal and pose error from a room into a corridor");
   flags->config.AddTo(cmd);
   cmd->add_option("--map", flags->map, "map with a scenario and an UNSAFE corridor")->capture_default_str();
   cmd->add_option("--seed", flags->seed, "noise seed")->capture_default_str();

@@ -50,15 +50,4 @@ TEST(LocDemoOutput, WritesCsvAndSvg) {
   EXPECT_NE(head.out.find("log10_det_point_to_line"), std::string::npos) << head.out;
 }
 
-TEST(Calibrate, ReportsAucAndAThresholdNearTheShippedOne) {
-  const auto run = Execute(std::string(LSNAV_BIN) + " calibrate --map train --json");
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  lsnav::proto::CalibrationReport report;
-  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &report).ok()) << run.out;
-  EXPECT_GT(report.roc_auc(), 0.95);
-  EXPECT_LE(report.false_alarm_rate(), 0.0101);
-  // configs/paper.textproto's det_threshold (1.2e-16) came from this command.
-  EXPECT_NEAR(report.suggested_log10_det_threshold(), std::log10(1.2e-16), 0.15);
-}
-
 }  // namespace

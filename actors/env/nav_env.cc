@@ -42,8 +42,7 @@ NavEnv::NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavM
       world_(config.simulator(), config.robot(), map_->geometry()),
       lidar_(config.lidar(), map_->geometry(), seed ^ 0x9e3779b97f4a7c15ULL),
       localiser_(config.localisation(), config.lidar(), seed ^ 0x632be59bd9b4e019ULL),
-      rng_(seed),
-      log10_threshold_(std::log10(config.env().det_threshold())) {}
+      rng_(seed) {}
 
 const std::vector<float>& NavEnv::Reset() {
   common::Pose2 start;
@@ -59,14 +58,15 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   world_.Reset(start);
   lidar_.Scan(start, &scan_);
   const slam::LocalisationEstimate estimate = localiser_.Reset(start, scan_);
-  const common::Pose2 believed =
-      config_.localisation().pose_source() == proto::GROUND_TRUTH ? start : estimate.pose;
+  if (scan_observer_) scan_observer_(start, estimate);
+  const common::Pose2 believed = estimate.pose;  // the Localiser applies pose_source
 
   record_.Clear();
   record_.set_map(map_->map().name());
   record_.set_scenario(scenario_name);
   record_.set_shortest_path_m(map_->ShortestPath(start.position(), goal));
   record_.set_max_log10_det(estimate.covariance.log10_det);
+  record_.set_max_health_signal(estimate.health_score);
   trajectory_.Clear();
   trajectory_.set_map(map_->map().name());
   trajectory_.set_scenario(scenario_name);
@@ -81,6 +81,8 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   step_.truth = start;
   step_.estimate = believed;
   step_.log10_det = estimate.covariance.log10_det;
+  step_.health_score = estimate.health_score;
+  step_.flagged = estimate.lost;
   Observe(believed);
   return step_.observation;
 }
@@ -109,8 +111,9 @@ const EnvStep& NavEnv::Step(int action) {
   // Cannot fail: the config check keeps every action within the robot's limits.
   world_.SetCommand(env.actions().linear_velocity(), w, &unused);
 
-  const bool ground_truth = config_.localisation().pose_source() == proto::GROUND_TRUTH;
   double step_log10_det = -std::numeric_limits<double>::infinity();
+  double step_score = 0;
+  bool flagged = false;
   common::Pose2 estimate;
   const common::Pose2 before = world_.pose();
   bool collided = false;
@@ -119,8 +122,11 @@ const EnvStep& NavEnv::Step(int action) {
     const common::Pose2 truth = world_.pose();
     lidar_.Scan(truth, &scan_);
     const slam::LocalisationEstimate located = localiser_.Update(scan_, truth);
-    estimate = ground_truth ? truth : located.pose;
+    if (scan_observer_) scan_observer_(truth, located);
+    estimate = located.pose;
     step_log10_det = std::max(step_log10_det, located.covariance.log10_det);
+    step_score = std::max(step_score, located.health_score);
+    flagged = flagged || located.lost;
     collided = world_.collided();
     if (collided) break;
   }
@@ -129,6 +135,7 @@ const EnvStep& NavEnv::Step(int action) {
   record_.set_steps(record_.steps() + 1);
   record_.set_path_length_m(record_.path_length_m() + (truth.position() - before.position()).norm());
   record_.set_max_log10_det(std::max(record_.max_log10_det(), step_log10_det));
+  record_.set_max_health_signal(std::max(record_.max_health_signal(), step_score));
   log10_det_sum_ += step_log10_det;
   if (map_->geometry().InRegion(truth.position(), proto::UNSAFE)) {
     record_.set_unsafe_steps(record_.unsafe_steps() + 1);
@@ -140,13 +147,15 @@ const EnvStep& NavEnv::Step(int action) {
   step_.truth = truth;
   step_.estimate = estimate;
   step_.log10_det = step_log10_det;
+  step_.health_score = step_score;
+  step_.flagged = flagged;
   step_.done = false;
   step_.outcome = proto::OUTCOME_UNSPECIFIED;
   Observe(estimate);
 
   const double distance = GoalDistance(estimate, goal_);
   StepEvents events;
-  events.lost = env.lost_termination() && step_log10_det >= log10_threshold_;
+  events.lost = env.lost_termination() && flagged;
   events.collided = collided;
   events.arrived = distance < env.goal_tolerance();
   events.really_there = GoalDistance(truth, goal_) < env.goal_tolerance() + env.false_arrival_margin_m();

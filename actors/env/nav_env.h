@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -20,13 +21,15 @@ struct EnvStep {
   bool done = false;
   proto::Outcome outcome = proto::OUTCOME_UNSPECIFIED;  // set when done
   double log10_det = 0;                                 // highest over the decision's scans
+  double health_score = 0;                              // the LOST detector's, highest over them
+  bool flagged = false;  // the detector said LOST on one of them (whether or not that ends the episode)
   common::Pose2 truth;
   common::Pose2 estimate;
 };
 
 // What happened during one step, before eq. 8 turns it into an outcome.
 struct StepEvents {
-  bool lost = false;          // det C >= threshold (and lost_termination on)
+  bool lost = false;          // the LOST detector fired (and lost_termination on)
   bool collided = false;
   bool arrived = false;       // the estimated goal distance is below goal_tolerance
   bool really_there = false;  // the true one is below goal_tolerance + false_arrival_margin_m
@@ -45,8 +48,8 @@ double Reward(proto::Outcome outcome, double progress, const proto::RewardOption
 // One Step() holds the chosen action for env.action_repeat scan periods; every period is
 // simulated, scanned and matched (the matcher runs at the sensor's rate whatever the
 // decision period). Rewards follow eq. 8, checked in this order:
-//   1. LOST, r_lost: det C >= det_threshold on any scan of the step (only with
-//      lost_termination; otherwise det C is only recorded);
+//   1. LOST, r_lost: the LOST detector (localisation.lost_detector) fired on any scan
+//      of the step (only with lost_termination; otherwise the signal is only recorded);
 //   2. COLLISION, r_collision: the robot touched a wall;
 //   3. arrival, when the *estimated* goal distance is below goal_tolerance: SUCCESS and
 //      r_goal if the true distance is below goal_tolerance + false_arrival_margin_m,
@@ -67,6 +70,11 @@ class NavEnv {
 
   const EnvStep& Step(int action);
 
+  // Called with every scan's true pose and estimate, the reset scan's included, for the
+  // localisation-health tools, which judge the detector scan by scan.
+  using ScanObserver = std::function<void(const common::Pose2& truth, const slam::LocalisationEstimate&)>;
+  void set_scan_observer(ScanObserver observer) { scan_observer_ = std::move(observer); }
+
   int num_actions() const { return config_.env().actions().angular_velocities_size(); }
   // The running episode's record, final once a step is done.
   const proto::EpisodeRecord& record() const { return record_; }
@@ -83,13 +91,13 @@ class NavEnv {
   sim::Lidar lidar_;
   slam::Localiser localiser_;
   std::mt19937_64 rng_;
-  const double log10_threshold_;
 
   Eigen::Vector2d goal_;
   double last_distance_ = 0;  // estimated goal distance after the previous step
   double log10_det_sum_ = 0;
   std::vector<float> scan_, beams_;
   EnvStep step_;
+  ScanObserver scan_observer_;
   proto::EpisodeRecord record_;
   proto::Trajectory trajectory_;
 };

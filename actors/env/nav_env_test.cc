@@ -137,7 +137,7 @@ TEST(NavEnv, WallContactIsCollision) {
 
 TEST(NavEnv, LostIsCheckedFirst) {
   // A threshold every scan exceeds: the first step is LOST even when it also collides.
-  const auto config = Config({"env.det_threshold=1e-40"});
+  const auto config = Config({"localisation.lost_detector.threshold=1e-12"});
   NavEnv env(config, Box(config), 1);
   env.ResetTo({5.83, 2.0, 0.0}, {5.0, 2.0}, "");  // 6 cm from the wall, driving into it
   const EnvStep& step = env.Step(kStraight);
@@ -162,7 +162,8 @@ TEST(NavEnv, CorridorLosesLocalisation) {
   env.ResetTo({3.0, 2.5, 0.0}, {18.0, 2.5}, "");
   const EnvStep last = DriveStraight(&env);
   EXPECT_EQ(last.outcome, proto::LOST);
-  EXPECT_GE(last.log10_det, std::log10(config.env().det_threshold()));
+  EXPECT_TRUE(last.flagged);
+  EXPECT_GE(last.health_score, config.localisation().lost_detector().threshold());
   EXPECT_GT(last.truth.x, 5.0);  // inside the corridor
 }
 
@@ -172,7 +173,7 @@ TEST(NavEnv, WithoutLostTerminationDetIsOnlyRecorded) {
   env.ResetTo({3.0, 2.5, 0.0}, {8.0, 2.5}, "");
   const EnvStep last = DriveStraight(&env);
   EXPECT_NE(last.outcome, proto::LOST);
-  EXPECT_GE(env.record().max_log10_det(), std::log10(config.env().det_threshold()));
+  EXPECT_GE(env.record().max_health_signal(), config.localisation().lost_detector().threshold());
   EXPECT_TRUE(env.record().entered_unsafe());
   EXPECT_GT(env.record().unsafe_steps(), 100);
 }

@@ -22,9 +22,18 @@ void Lidar::ScanNoiseFree(const common::Pose2& pose, std::vector<float>* ranges,
 
 void Lidar::Scan(const common::Pose2& pose, std::vector<float>* ranges) {
   ScanNoiseFree(pose, ranges);
-  if (options_.noise_stddev_m() <= 0) return;
   const auto lo = static_cast<float>(options_.range_min_m());
   const auto hi = static_cast<float>(options_.range_max_m());
+  const auto fraction = static_cast<float>(options_.noise_fraction_of_range());
+  if (fraction > 0) {
+    const auto from = static_cast<float>(options_.noise_proportional_from_m());
+    const auto near = static_cast<float>(options_.noise_stddev_m());
+    for (float& r : *ranges) {
+      if (r < hi) r = std::clamp(r + (r < from ? near : fraction * r) * noise_.DrawStandard(), lo, hi);
+    }
+    return;
+  }
+  if (options_.noise_stddev_m() <= 0) return;
   for (float& r : *ranges) {
     if (r < hi) r = std::clamp(r + noise_.Draw(), lo, hi);  // no return stays "no return"
   }

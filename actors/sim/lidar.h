@@ -14,7 +14,9 @@ namespace lsnav::actors::sim {
 // - A return farther than range_max (or none) reads range_max.
 // - A return nearer than range_min reads range_min: the robot is about to touch a wall,
 //   and the agent should see that rather than a dropout.
-// - Seeded Gaussian range noise is added to returns, then clamped to the range limits.
+// - Seeded Gaussian range noise is added to returns, then clamped to the range limits:
+//   sigma = noise_stddev_m, or, with noise_fraction_of_range, that fraction of the range
+//   from noise_proportional_from_m on (the LDS-01 datasheet's +-15 mm / +-5%).
 class Lidar {
  public:
   Lidar(const proto::LidarOptions& options, const MapGeometry& geometry, uint64_t seed);

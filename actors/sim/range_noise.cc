@@ -39,11 +39,11 @@ RangeNoise::RangeNoise(double sigma, uint64_t seed) : sigma_(static_cast<float>(
 
 void RangeNoise::Reseed(uint64_t seed) { state_ = SplitMix(seed) | 1; }  // xorshift needs a non-zero state
 
-float RangeNoise::Draw() {
+float RangeNoise::DrawStandard() {
   state_ ^= state_ << 13;
   state_ ^= state_ >> 7;
   state_ ^= state_ << 17;
-  return sigma_ * Quantiles()[state_ >> (64 - kBits)];
+  return Quantiles()[state_ >> (64 - kBits)];
 }
 
 }  // namespace lsnav::actors::sim

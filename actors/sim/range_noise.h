@@ -14,7 +14,9 @@ class RangeNoise {
   /// metres
   RangeNoise(double sigma, uint64_t seed);
   void Reseed(uint64_t seed);
-  float Draw();
+  float Draw() { return sigma_ * DrawStandard(); }
+  // A draw from N(0, 1), for noise whose sigma varies per sample.
+  float DrawStandard();
 
  private:
   float sigma_;

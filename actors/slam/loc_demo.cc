@@ -39,17 +39,17 @@ std::vector<Eigen::Vector2d> Script(const proto::Scenario& scenario) {
 
 void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
   proto::LocDemoSummary& s = run->summary;
-  const double log_th = std::log10(config.env().det_threshold());
-  s.set_det_threshold(config.env().det_threshold());
+  s.set_threshold(config.localisation().lost_detector().threshold());
+  s.set_signal(proto::HealthSignal_Name(config.localisation().lost_detector().signal()));
   s.set_steps(static_cast<int>(run->steps.size()));
   s.set_entry_step(-1);
   s.set_featureless_step(-1);
   s.set_detection_step(-1);
-  std::vector<double> room_errors, room_log, room_mg, room_pl, feat_log, feat_mg, feat_pl;
+  std::vector<double> room_errors, room_log, room_mg, room_pl, feat_log, feat_mg, feat_pl, room_signal, feat_signal;
   int flagged = 0, false_alarms = 0;
   for (int i = 0; i < static_cast<int>(run->steps.size()); ++i) {
     const LocDemoStep& step = run->steps[i];
-    const bool alarm = step.log10_det >= log_th;
+    const bool alarm = step.lost;
     if (step.in_corridor && s.entry_step() < 0) s.set_entry_step(i);
     if (step.featureless && s.featureless_step() < 0) s.set_featureless_step(i);
     if (alarm && s.detection_step() < 0) s.set_detection_step(i);
@@ -58,6 +58,8 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
       room_log.push_back(step.log10_det);
       room_mg.push_back(step.log10_det_map_gradient);
       room_pl.push_back(step.log10_det_point_to_line);
+      // Near the mouth the corridor is already in view: early warnings, not the room.
+      if (step.mouth_distance > kMouthMargin) room_signal.push_back(step.health_score);
       if (i >= kSettleSteps) room_errors.push_back(step.position_error);
       if (alarm && step.mouth_distance > kMouthMargin) ++false_alarms;
     }
@@ -65,6 +67,7 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
       feat_log.push_back(step.log10_det);
       feat_mg.push_back(step.log10_det_map_gradient);
       feat_pl.push_back(step.log10_det_point_to_line);
+      feat_signal.push_back(step.health_score);
       if (alarm) ++flagged;
     }
   }
@@ -75,6 +78,10 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
   s.set_det_ratio_map_gradient(ratio(feat_mg, room_mg));
   s.set_det_ratio_point_to_line(ratio(feat_pl, room_pl));
   s.set_room_median_log10_det(common::Quantile(room_log, 0.5));
+  s.set_room_p99_signal(common::Quantile(room_signal, 0.99));
+  s.set_featureless_median_signal(common::Quantile(feat_signal, 0.5));
+  s.set_margin_above_room(s.room_p99_signal() > 0 ? s.threshold() / s.room_p99_signal() : 0);
+  s.set_margin_below_featureless(s.threshold() > 0 ? s.featureless_median_signal() / s.threshold() : 0);
   s.set_featureless_median_log10_det(common::Quantile(feat_log, 0.5));
   s.set_flagged_fraction(feat_log.empty() ? 0 : static_cast<double>(flagged) / feat_log.size());
   s.set_room_false_alarms(false_alarms);
@@ -136,6 +143,8 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
     step.log10_det = estimate.covariance.log10_det;
     step.log10_det_map_gradient = estimate.log10_det_map_gradient;
     step.log10_det_point_to_line = estimate.log10_det_point_to_line;
+    step.health_score = estimate.health_score;
+    step.lost = estimate.lost;
     step.in_corridor = corridor.Contains(truth.position());
     step.featureless = step.in_corridor && corridor.Featureless(ids);
     step.mouth_distance = corridor.MouthDistance(truth.position());
@@ -152,39 +161,44 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
 std::string LocDemoCsv(const LocDemoRun& run) {
   std::string csv =
       "step,true_x,true_y,true_theta,est_x,est_y,est_theta,position_error_m,heading_error_rad,"
-      "log10_det,log10_det_map_gradient,log10_det_point_to_line,in_corridor,featureless\n";
+      "log10_det,log10_det_map_gradient,log10_det_point_to_line,health_score,lost,in_corridor,featureless\n";
   for (size_t i = 0; i < run.steps.size(); ++i) {
     const LocDemoStep& s = run.steps[i];
-    csv += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{},{}\n", i,
-                       s.truth.x, s.truth.y, s.truth.theta, s.estimate.x, s.estimate.y, s.estimate.theta,
+    csv += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{:.6g},{},{},{}\n",
+                       i, s.truth.x, s.truth.y, s.truth.theta, s.estimate.x, s.estimate.y, s.estimate.theta,
                        s.position_error, s.heading_error, s.log10_det, s.log10_det_map_gradient,
-                       s.log10_det_point_to_line, s.in_corridor ? 1 : 0, s.featureless ? 1 : 0);
+                       s.log10_det_point_to_line, s.health_score, s.lost ? 1 : 0, s.in_corridor ? 1 : 0,
+                       s.featureless ? 1 : 0);
   }
   return csv;
 }
 
 std::string LocDemoSvg(const LocDemoRun& run) {
   const proto::LocDemoSummary& s = run.summary;
+  common::LineChart health("log10 " + s.signal() + " (LOST detector)", "step");
   common::LineChart det("log10 det C", "step");
   common::LineChart err("position error (m)", "step");
-  std::vector<double> x, log_det, other, error;
+  std::vector<double> x, log_det, other, error, signal;
   const bool p2l = s.covariance_model() == "POINT_TO_LINE";
   for (size_t i = 0; i < run.steps.size(); ++i) {
     x.push_back(static_cast<double>(i));
     log_det.push_back(run.steps[i].log10_det);
     other.push_back(p2l ? run.steps[i].log10_det_map_gradient : run.steps[i].log10_det_point_to_line);
     error.push_back(run.steps[i].position_error);
+    signal.push_back(std::log10(std::max(run.steps[i].health_score, 1e-300)));
   }
-  det.AddSeries(s.covariance_model() + " (configured)", x, log_det, "#d62728");
+  health.AddSeries(s.signal(), x, signal, "#d62728");
+  health.AddHorizontal("threshold", std::log10(s.threshold()), "#000000");
+  det.AddSeries(s.covariance_model() + " (configured)", x, log_det, "#ff7f0e");
   det.AddSeries(p2l ? "MAP_GRADIENT" : "POINT_TO_LINE", x, other, "#7f7f7f");
-  det.AddHorizontal("threshold", std::log10(s.det_threshold()), "#000000");
   err.AddSeries("position error", x, error, "#1f77b4");
-  for (common::LineChart* chart : {&det, &err}) {
+  for (common::LineChart* chart : {&health, &det, &err}) {
     if (s.entry_step() >= 0) chart->AddVertical("corridor entry", s.entry_step(), "#2e9e44");
     if (s.featureless_step() >= 0) chart->AddVertical("featureless", s.featureless_step(), "#8e44ad");
-    if (s.detection_step() >= 0) chart->AddVertical("det C >= th", s.detection_step(), "#d62728");
+    if (s.detection_step() >= 0) chart->AddVertical("LOST", s.detection_step(), "#d62728");
   }
-  return common::StackCharts({&det, &err}, fmt::format("{}: det C and pose error (seed {})", s.map(), s.seed()));
+  return common::StackCharts({&health, &det, &err},
+                             fmt::format("{}: localisation health and pose error (seed {})", s.map(), s.seed()));
 }
 
 }  // namespace lsnav::actors::slam

@@ -17,6 +17,8 @@ struct LocDemoStep {
   double log10_det;       // configured covariance model
   double log10_det_map_gradient;
   double log10_det_point_to_line;
+  double health_score;    // the LOST detector's score, in its signal's unit
+  bool lost;              // and its decision
   bool in_corridor;
   bool featureless;
   double mouth_distance;  // metres
@@ -36,8 +38,8 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
 // The per-step series as CSV, one row per step.
 std::string LocDemoCsv(const LocDemoRun& run);
 
-// log10 det C and position error against step, with corridor entry, featureless onset,
-// detection and the threshold marked.
+// The LOST detector's signal, log10 det C and position error against step, with corridor
+// entry, featureless onset, detection and the threshold marked.
 std::string LocDemoSvg(const LocDemoRun& run);
 
 }  // namespace lsnav::actors::slam

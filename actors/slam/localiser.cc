@@ -9,7 +9,11 @@ namespace lsnav::actors::slam {
 
 Localiser::Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar,
                      uint64_t seed)
-    : options_(options), lidar_(lidar), matcher_(options.scan_matcher()), rng_(seed) {
+    : options_(options),
+      lidar_(lidar),
+      matcher_(options.scan_matcher()),
+      detector_(options.lost_detector(), options.sigma_m()),
+      rng_(seed) {
   for (int k = 0; k < lidar.num_samples(); ++k) {
     const double angle = k * 2 * M_PI / lidar.num_samples();
     unit_.emplace_back(std::cos(angle), std::sin(angle));
@@ -34,6 +38,7 @@ LocalisationEstimate Localiser::Reset(const common::Pose2& spawn, const std::vec
   estimate_ = spawn;
   last_true_pose_ = spawn;
   map_updated_ = true;
+  detector_.Reset(spawn);
   return Estimate(matcher_.Match(points_, spawn), spawn);
 }
 
@@ -82,9 +87,17 @@ LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common:
 
   LocalisationEstimate estimate;
   estimate.pose = options_.pose_source() == proto::GROUND_TRUTH ? true_pose : match.pose;
-  estimate.covariance = options_.covariance_model() == proto::MAP_GRADIENT ? map_gradient : line;
+  estimate.matched_pose = match.pose;
+  const bool use_map_gradient = options_.covariance_model() == proto::MAP_GRADIENT;
+  estimate.covariance = use_map_gradient ? map_gradient : line;
   estimate.log10_det_map_gradient = map_gradient.log10_det;
   estimate.log10_det_point_to_line = line.log10_det;
+  estimate.map_gradient_hessian = match.map_gradient_hessian;
+  estimate.point_to_line_hessian = point_to_line;
+  detector_.Update(use_map_gradient ? match.map_gradient_hessian : point_to_line, match.pose);
+  estimate.health_signal = detector_.signal();
+  estimate.health_score = detector_.score();
+  estimate.lost = detector_.lost();
   estimate.num_points = static_cast<int>(points_.size());
   return estimate;
 }

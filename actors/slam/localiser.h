@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "actors/slam/lost_detector.h"
 #include "actors/slam/point_to_line.h"
 #include "actors/slam/pose_covariance.h"
 #include "actors/slam/scan_matcher.h"
@@ -21,15 +22,22 @@ struct LocaliserTiming {
 
 struct LocalisationEstimate {
   common::Pose2 pose;             // what the agent is told
+  common::Pose2 matched_pose;     // the scan matcher's estimate (= pose unless GROUND_TRUTH)
   PoseCovariance covariance;      // of the configured covariance_model
   double log10_det_map_gradient;  // both models, always, for analysis
   double log10_det_point_to_line;
+  Eigen::Matrix3d map_gradient_hessian;  // both Hessians, so that tools can compare
+  Eigen::Matrix3d point_to_line_hessian; // detectors on the same scans
+  double health_signal;           // the LOST detector's signal and its decision
+  double health_score;
+  bool lost;
   int num_points;                 // returns the matcher used
 };
 
 // The robot's only pose estimate: the scan matcher run on every raw scan, plus eq. 7's
-// covariance. With pose_source GROUND_TRUTH the matcher still runs (so det C is still
-// recorded) but the true pose is reported. Not thread-safe; one per environment.
+// covariance, and the LOST detector fed from both. With pose_source GROUND_TRUTH the
+// matcher and the detector still run (so the signal is still recorded) but the true pose
+// is reported. Not thread-safe; one per environment.
 class Localiser {
  public:
   Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar, uint64_t seed);
@@ -42,6 +50,7 @@ class Localiser {
   LocalisationEstimate Update(const std::vector<float>& scan, const common::Pose2& true_pose);
 
   const ScanMatcher& matcher() const { return matcher_; }
+  const LostDetector& lost_detector() const { return detector_; }
   // Whether the last Update() integrated its scan into the map.
   bool map_updated() const { return map_updated_; }
   const LocaliserTiming& last_timing() const { return timing_; }
@@ -54,6 +63,7 @@ class Localiser {
   const proto::LocalisationOptions options_;
   const proto::LidarOptions lidar_;
   ScanMatcher matcher_;
+  LostDetector detector_;
   std::mt19937_64 rng_;
   common::Pose2 estimate_;
   common::Pose2 last_true_pose_;

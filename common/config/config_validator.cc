@@ -70,6 +70,8 @@ void ValidateLidar(const proto::LidarOptions& o, const Rules& r) {
   r.Check(o.range_max_m() > o.range_min_m(), "range_max_m",
           fmt::format("must be > lidar.range_min_m ({})", o.range_min_m()), o.range_max_m());
   r.NonNegative("noise_stddev_m", o.noise_stddev_m());
+  r.Closed("noise_fraction_of_range", o.noise_fraction_of_range(), 0, 0.5);
+  r.NonNegative("noise_proportional_from_m", o.noise_proportional_from_m());
 }
 
 void ValidateScanMatcher(const proto::ScanMatcherOptions& o, const Rules& r) {
@@ -90,6 +92,17 @@ void ValidateScanMatcher(const proto::ScanMatcherOptions& o, const Rules& r) {
           fmt::format("must be >= 16 coarsest cells ({} m)", min_size), o.map_size_m());
 }
 
+void ValidateLostDetector(const proto::LostDetectorOptions& o, const Rules& r) {
+  r.EnumSet("signal", o.signal());
+  r.Positive("threshold", o.threshold());
+  r.Closed("persistence_n", o.persistence_n(), 1, 100);
+  r.Closed("persistence_k", o.persistence_k(), 1, std::max(1, o.persistence_n()));
+  r.NonNegative("process_noise_m2_per_m", o.process_noise_m2_per_m());
+  r.NonNegative("process_noise_rad2_per_rad", o.process_noise_rad2_per_rad());
+  r.NonNegative("process_noise_floor", o.process_noise_floor());
+  if (o.signal() == proto::FILTERED_WORST_STD) r.Positive("initial_variance", o.initial_variance());
+}
+
 void ValidateLocalisation(const proto::LocalisationOptions& o, const Rules& r) {
   r.EnumSet("pose_source", o.pose_source());
   r.EnumSet("covariance_model", o.covariance_model());
@@ -97,6 +110,7 @@ void ValidateLocalisation(const proto::LocalisationOptions& o, const Rules& r) {
   r.NonNegative("odometry.distance_noise_fraction", o.odometry().distance_noise_fraction());
   r.NonNegative("odometry.angle_noise_fraction", o.odometry().angle_noise_fraction());
   ValidateScanMatcher(o.scan_matcher(), r.Sub("scan_matcher"));
+  ValidateLostDetector(o.lost_detector(), r.Sub("lost_detector"));
 }
 
 void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
@@ -128,7 +142,6 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
 
   r.Sub("sampler").NonNegative("clearance_margin_m", o.sampler().clearance_margin_m());
   r.Sub("sampler").NonNegative("min_start_goal_distance_m", o.sampler().min_start_goal_distance_m());
-  r.Positive("det_threshold", o.det_threshold());
   r.Positive("goal_tolerance", o.goal_tolerance());
   r.AtLeast("max_steps", o.max_steps(), 1);
   r.AtLeast("action_repeat", o.action_repeat(), 1);

@@ -10,7 +10,7 @@ namespace {
 TEST(TextProtoFile, SyntaxErrorNamesLineAndColumn) {
   proto::ExperimentConfig config;
   std::string error;
-  EXPECT_FALSE(MergeTextProto("seed: 1\nenv {\n  det_threshold 1e-3\n}\n", "x.textproto",
+  EXPECT_FALSE(MergeTextProto("seed: 1\nenv {\n  goal_tolerance 1e-3\n}\n", "x.textproto",
                               &config, &error));
   EXPECT_EQ(error.rfind("x.textproto:3:", 0), 0u) << error;
 }

@@ -1,0 +1,99 @@
+#include "actors/slam/lost_detector.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "actors/slam/pose_covariance.h"
+
+namespace lsnav::actors::slam {
+namespace {
+
+Eigen::Matrix3d Symmetric(const Eigen::Matrix3d& m) {
+  const Eigen::Matrix3d s = 0.5 * (m + m.transpose());
+  return s.allFinite() ? s : Eigen::Matrix3d::Zero();
+}
+
+}  // namespace
+
+Eigen::Matrix3d CovarianceMatrix(const Eigen::Matrix3d& hessian, double sigma) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(Symmetric(hessian));
+  Eigen::Vector3d variances;
+  for (int i = 0; i < 3; ++i) {
+    variances[i] = 2 * sigma * sigma / std::max(solver.eigenvalues()[i], kMinHessianEigenvalue);
+  }
+  return solver.eigenvectors() * variances.asDiagonal() * solver.eigenvectors().transpose();
+}
+
+double WorstPositionStd(const Eigen::Matrix3d& covariance) {
+  // The larger eigenvalue of a symmetric 2x2 block, in closed form.
+  const double a = covariance(0, 0), b = 0.5 * (covariance(0, 1) + covariance(1, 0)), d = covariance(1, 1);
+  const double largest = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+  return std::sqrt(std::max(largest, 0.0));
+}
+
+LostDetector::LostDetector(const proto::LostDetectorOptions& options, double sigma)
+    : options_(options),
+      sigma2_(sigma * sigma),
+      window_(static_cast<size_t>(std::max(1, options.persistence_n())), 0.0) {
+  Reset({});
+}
+
+void LostDetector::Reset(const common::Pose2& spawn) {
+  filter_covariance_ = options_.initial_variance() * Eigen::Matrix3d::Identity();
+  last_estimate_ = spawn;
+  std::fill(window_.begin(), window_.end(), 0.0);
+  next_ = 0;
+  filled_ = 0;
+  signal_ = 0;
+  score_ = 0;
+}
+
+double LostDetector::ScanSignal(const Eigen::Matrix3d& hessian) {
+  switch (options_.signal()) {
+    case proto::DET_C: return CovarianceFromHessian(hessian, std::sqrt(sigma2_)).det;
+    case proto::WORST_STD: return WorstPositionStd(CovarianceMatrix(hessian, std::sqrt(sigma2_)));
+    case proto::FILTERED_WORST_STD: {
+      // Information form: the prior's information plus this scan's, H / (2 sigma^2).
+      const Eigen::Matrix3d prior = filter_covariance_.inverse();
+      filter_covariance_ = (prior + Symmetric(hessian) / (2 * sigma2_)).inverse();
+      return WorstPositionStd(filter_covariance_);
+    }
+    default: return 0;  // the config check rejects an unset signal
+  }
+}
+
+void LostDetector::Update(const Eigen::Matrix3d& hessian, const common::Pose2& estimate) {
+  if (options_.signal() == proto::FILTERED_WORST_STD) {
+    const double moved = (estimate.position() - last_estimate_.position()).norm();
+    const double turned = std::abs(common::NormalizeAngle(estimate.theta - last_estimate_.theta));
+    const double floor = options_.process_noise_floor();
+    filter_covariance_.diagonal() += Eigen::Vector3d(options_.process_noise_m2_per_m() * moved + floor,
+                                                     options_.process_noise_m2_per_m() * moved + floor,
+                                                     options_.process_noise_rad2_per_rad() * turned + floor);
+  }
+  last_estimate_ = estimate;
+  signal_ = ScanSignal(hessian);
+  if (!std::isfinite(signal_)) signal_ = std::numeric_limits<double>::max();
+
+  window_[next_] = signal_;
+  next_ = (next_ + 1) % window_.size();
+  filled_ = std::min(filled_ + 1, window_.size());
+  const size_t k = static_cast<size_t>(std::max(1, options_.persistence_k()));
+  if (window_.size() == 1) {
+    score_ = signal_;
+  } else if (filled_ < k) {
+    score_ = 0;  // fewer than k scans yet: cannot be k of n (every signal is >= 0)
+  } else {
+    scratch_.assign(window_.begin(), window_.begin() + static_cast<long>(filled_));
+    std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<long>(k - 1), scratch_.end(),
+                     std::greater<>());
+    score_ = scratch_[k - 1];
+  }
+}
+
+}  // namespace lsnav::actors::slam

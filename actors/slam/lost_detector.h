@@ -1,0 +1,61 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "common/math/pose2.h"
+#include "lsnav/proto/config.pb.h"
+
+namespace lsnav::actors::slam {
+
+// The one place that decides LOST (eq. 8's det C >= th, generalised). It turns each
+// scan's matching Hessian into the configured localisation-health signal, keeps the
+// state that signal needs (the information filter, the persistence window), and says
+// whether localisation counts as failing. The environment, locdemo, calibration and
+// the plots all ask it; none applies a threshold itself. Not thread-safe.
+class LostDetector {
+ public:
+  /// sigma: metres, eq. 7's range noise
+  LostDetector(const proto::LostDetectorOptions& options, double sigma);
+
+  // A new episode: the robot knows its spawn pose.
+  void Reset(const common::Pose2& spawn);
+  // One scan: its matching Hessian in world units and the pose the matcher estimated
+  // (the filter's process noise follows the estimate's own motion, never the truth).
+  void Update(const Eigen::Matrix3d& hessian, const common::Pose2& estimate);
+
+  // The configured signal of the last scan, before persistence, in its own unit.
+  double signal() const { return signal_; }
+  // The score compared with the threshold: the persistence_k-th highest signal of the
+  // last persistence_n scans (the signal itself with 1 of 1). score >= threshold is
+  // exactly "at least k of the last n scans at or above the threshold", so a sweep over
+  // thresholds of this one number gives the detector's whole ROC.
+  double score() const { return score_; }
+  bool lost() const { return score_ >= options_.threshold(); }
+
+  const proto::LostDetectorOptions& options() const { return options_; }
+
+ private:
+  double ScanSignal(const Eigen::Matrix3d& hessian);
+
+  const proto::LostDetectorOptions options_;
+  const double sigma2_;
+  Eigen::Matrix3d filter_covariance_;
+  common::Pose2 last_estimate_;
+  std::vector<double> window_;  // the last persistence_n signals, a ring
+  std::vector<double> scratch_;
+  size_t next_ = 0;
+  size_t filled_ = 0;
+  double signal_ = 0;
+  double score_ = 0;
+};
+
+// The covariance C = (H/2)^-1 sigma^2 with H's eigenvalues floored as in
+// CovarianceFromHessian, so that a singular H gives a huge, finite C.
+Eigen::Matrix3d CovarianceMatrix(const Eigen::Matrix3d& hessian, double sigma);
+
+// sqrt of the largest eigenvalue of a covariance's 2x2 translation block (metres).
+double WorstPositionStd(const Eigen::Matrix3d& covariance);
+
+}  // namespace lsnav::actors::slam

@@ -1,0 +1,114 @@
+#include "actors/slam/lost_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "actors/slam/pose_covariance.h"
+
+namespace lsnav::actors::slam {
+namespace {
+
+constexpr double kSigma = 0.01;
+
+// A well-constrained scan: information in every direction.
+Eigen::Matrix3d RoomHessian() { return Eigen::Vector3d(4e4, 4e4, 1e4).asDiagonal(); }
+// Two parallel walls along x: no information along the corridor.
+Eigen::Matrix3d CorridorHessian() { return Eigen::Vector3d(0.0, 4e4, 1e4).asDiagonal(); }
+
+proto::LostDetectorOptions Options(proto::HealthSignal signal, double threshold, int k = 1, int n = 1) {
+  proto::LostDetectorOptions o;
+  o.set_signal(signal);
+  o.set_threshold(threshold);
+  o.set_persistence_k(k);
+  o.set_persistence_n(n);
+  o.set_process_noise_m2_per_m(1e-3);
+  o.set_process_noise_rad2_per_rad(1e-3);
+  o.set_process_noise_floor(1e-7);
+  o.set_initial_variance(1e-6);
+  return o;
+}
+
+TEST(LostDetector, DetCIsThePapersSignal) {
+  LostDetector detector(Options(proto::DET_C, 1e-15), kSigma);
+  detector.Update(RoomHessian(), {});
+  EXPECT_DOUBLE_EQ(detector.signal(), CovarianceFromHessian(RoomHessian(), kSigma).det);
+  EXPECT_FALSE(detector.lost());
+  detector.Update(CorridorHessian(), {});
+  EXPECT_TRUE(detector.lost());
+}
+
+TEST(LostDetector, WorstStdIsTheLargestPositionStandardDeviationInMetres) {
+  LostDetector detector(Options(proto::WORST_STD, 0.01), kSigma);
+  // C = 2 sigma^2 H^-1: along x 2e-4 / 4e4 = 5e-9 m^2, std 7.1e-5 m.
+  detector.Update(RoomHessian(), {});
+  EXPECT_NEAR(detector.signal(), std::sqrt(2 * kSigma * kSigma / 4e4), 1e-12);
+  // A rotated corridor: the worst direction is found whatever the axes.
+  const double a = 0.7;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  Eigen::Matrix3d hessian = Eigen::Vector3d(1.0, 4e4, 1e4).asDiagonal();
+  detector.Update(rotation * hessian * rotation.transpose(), {});
+  EXPECT_NEAR(detector.signal(), std::sqrt(2 * kSigma * kSigma / 1.0), 1e-6);
+  EXPECT_TRUE(detector.lost());
+}
+
+TEST(LostDetector, PersistenceNeedsKOfTheLastNScans) {
+  LostDetector detector(Options(proto::WORST_STD, 0.01, 2, 3), kSigma);
+  detector.Update(CorridorHessian(), {});
+  EXPECT_FALSE(detector.lost());  // 1 of 1 so far
+  detector.Update(RoomHessian(), {});
+  EXPECT_FALSE(detector.lost());  // 1 of 2
+  detector.Update(CorridorHessian(), {});
+  EXPECT_TRUE(detector.lost());   // 2 of 3
+  detector.Update(RoomHessian(), {});
+  EXPECT_FALSE(detector.lost());  // room, corridor, room: 1 of 3
+  detector.Reset({});
+  detector.Update(CorridorHessian(), {});
+  EXPECT_FALSE(detector.lost());  // a new episode forgets
+}
+
+TEST(LostDetector, TheFilterShrugsOffABriefWeakScanButAccumulatesAlongAFeaturelessStretch) {
+  LostDetector filter(Options(proto::FILTERED_WORST_STD, 0.01), kSigma);
+  LostDetector single(Options(proto::WORST_STD, 0.01), kSigma);
+  filter.Reset({});
+  common::Pose2 pose;
+  auto drive = [&](const Eigen::Matrix3d& hessian) {
+    pose.x += 0.02;  // 2 cm per scan, as the estimate moves
+    filter.Update(hessian, pose);
+    single.Update(hessian, pose);
+  };
+  for (int i = 0; i < 50; ++i) drive(RoomHessian());
+  EXPECT_LT(filter.signal(), 1e-3);
+  drive(CorridorHessian());  // one weak scan beside a pillar
+  EXPECT_TRUE(single.lost());
+  EXPECT_FALSE(filter.lost());
+  EXPECT_LT(filter.signal(), 0.01);
+  drive(RoomHessian());
+  // A featureless stretch: the along-axis variance grows 1e-3 m^2 per metre, so std
+  // 1 cm is reached after 0.1 m = 5 scans, and not before 4.
+  int scans = 0;
+  while (!filter.lost() && scans < 100) drive(CorridorHessian()), ++scans;
+  EXPECT_GE(scans, 4);
+  EXPECT_LE(scans, 6);
+}
+
+TEST(LostDetector, TheFilterFollowsTheEstimatesMotionNotTime) {
+  LostDetector filter(Options(proto::FILTERED_WORST_STD, 0.01), kSigma);
+  filter.Reset({});
+  // Standing still in a corridor: only the 1e-7 floor accumulates (std 3e-4 m per scan^0.5).
+  for (int i = 0; i < 100; ++i) filter.Update(CorridorHessian(), {});
+  EXPECT_LT(filter.signal(), 0.004);
+  EXPECT_FALSE(filter.lost());
+}
+
+TEST(LostDetector, ANonFiniteHessianGivesAHugeFiniteSignal) {
+  LostDetector detector(Options(proto::WORST_STD, 0.01), kSigma);
+  Eigen::Matrix3d nan = Eigen::Matrix3d::Constant(std::nan(""));
+  detector.Update(nan, {});
+  EXPECT_TRUE(std::isfinite(detector.signal()));
+  EXPECT_TRUE(detector.lost());
+}
+
+}  // namespace
+}  // namespace lsnav::actors::slam
