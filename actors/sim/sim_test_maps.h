@@ -10,7 +10,7 @@ namespace lsnav::actors::sim {
 // Test helpers: the shipped maps' names, and small maps built in code.
 inline const std::vector<std::string>& ShippedMapNames() {
   static const std::vector<std::string> kNames = {"train",    "corridor", "unseen_1", "unseen_2",
-                                                  "unseen_3", "open_room", "room_corridor"};
+                                                  "unseen_3", "open_room", "room_corridor", "pilaster_corridor", "aisles"};
   return kNames;
 }
 

@@ -12,6 +12,10 @@ namespace {
 constexpr int kNeighbourBeams = 10;
 constexpr double kMaxNeighbourDistance = 0.3;  // metres
 constexpr int kMinNeighbourhood = 5;           // points, the point itself included
+// A face shorter than a full window (a pilaster's, a recess's) needs fewer points, but
+// they must span enough of it that 1 cm of range noise cannot tilt their line much.
+constexpr int kMinFaceNeighbourhood = 4;
+constexpr double kMinFaceSpan = 0.08;  // metres
 constexpr double kMaxLineness = 0.02;          // smaller / larger scatter eigenvalue
 
 }  // namespace
@@ -41,9 +45,9 @@ std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& point
   const double max_distance2 = kMaxNeighbourDistance * kMaxNeighbourDistance;
   // The line through the points [lo, hi] of one run: its normal, and how far the points
   // stray from it (smaller / larger scatter eigenvalue; infinity if too few points).
-  auto fit = [&](int lo, int hi, Eigen::Vector2d* normal) {
+  auto fit = [&](int lo, int hi, Eigen::Vector2d* normal, int min_count = kMinNeighbourhood) {
     const int count = hi - lo + 1;
-    if (count < kMinNeighbourhood) return std::numeric_limits<double>::infinity();
+    if (count < min_count) return std::numeric_limits<double>::infinity();
     double sum[5];
     for (int k = 0; k < 5; ++k) sum[k] = prefix[hi + 1][k] - prefix[lo][k];
     const double mx = sum[0] / count, my = sum[1] / count;
@@ -53,6 +57,9 @@ std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& point
     const double radius = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
     const double larger = half_trace + radius, smaller = half_trace - radius;
     if (larger <= 0) return std::numeric_limits<double>::infinity();
+    if (min_count < kMinNeighbourhood && std::sqrt(12 * larger / count) < kMinFaceSpan) {
+      return std::numeric_limits<double>::infinity();  // too short to give a trustworthy normal
+    }
     // The eigenvector of the smaller eigenvalue, from whichever row is better conditioned.
     const Eigen::Vector2d v = sxx - smaller > syy - smaller ? Eigen::Vector2d(-sxy, sxx - smaller)
                                                             : Eigen::Vector2d(syy - smaller, -sxy);
@@ -70,12 +77,25 @@ std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& point
       normals[i] = normal;
       continue;
     }
-    // Near a corner the centred window bends, but a window on one side of the point may
-    // still lie on a single face: keep the straighter one.
-    Eigen::Vector2d left, right;
-    const double left_lineness = fit(lo, i, &left), right_lineness = fit(i, hi, &right);
-    const double best = std::min(left_lineness, right_lineness);
-    if (best <= kMaxLineness) normals[i] = left_lineness <= right_lineness ? left : right;
+    // Near a corner the centred window bends, and on a short face (a pilaster, a door
+    // recess, a box seen at a grazing angle) every full window spans two faces. The
+    // largest window on one side of the point, or a narrower centred one, may still lie
+    // on a single face: keep the one with the most points. Those faces are what pins a
+    // robot along a corridor whose walls repeat features.
+    int best_count = 0;
+    for (int width = hi - lo; width >= kMinFaceNeighbourhood - 1 && best_count == 0; --width) {
+      const int half = width / 2;
+      const std::array<std::pair<int, int>, 3> windows = {
+          std::pair{std::max(lo, i - half), std::min(hi, i + half)}, std::pair{std::max(lo, i - width), i},
+          std::pair{i, std::min(hi, i + width)}};
+      for (const auto& [a, b] : windows) {
+        Eigen::Vector2d candidate;
+        if (b - a + 1 > best_count && fit(a, b, &candidate, kMinFaceNeighbourhood) <= kMaxLineness) {
+          normals[i] = candidate;
+          best_count = b - a + 1;
+        }
+      }
+    }
   }
   return normals;
 }
