@@ -80,7 +80,7 @@ LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const com
 }
 
 LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
-  const std::vector<Eigen::Vector2d> normals = EstimateNormals(scan_points_);
+  const std::vector<Eigen::Vector2d> normals = EstimateNormals(scan_points_, options_.point_to_line_short_faces());
   const Eigen::Matrix3d point_to_line = PointToLineHessian(scan_points_, normals, match.pose);
   const PoseCovariance map_gradient = CovarianceFromHessian(match.map_gradient_hessian, options_.sigma_m());
   const PoseCovariance line = CovarianceFromHessian(point_to_line, options_.sigma_m());

@@ -20,7 +20,7 @@ constexpr double kMaxLineness = 0.02;          // smaller / larger scatter eigen
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points) {
+std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, bool short_faces) {
   const int n = static_cast<int>(points.size());
   std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());
   if (n == 0) return normals;
@@ -82,6 +82,14 @@ std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& point
     // largest window on one side of the point, or a narrower centred one, may still lie
     // on a single face: keep the one with the most points. Those faces are what pins a
     // robot along a corridor whose walls repeat features.
+    if (!short_faces) {
+      Eigen::Vector2d left, right;
+      const double left_lineness = fit(lo, i, &left), right_lineness = fit(i, hi, &right);
+      if (std::min(left_lineness, right_lineness) <= kMaxLineness) {
+        normals[i] = left_lineness <= right_lineness ? left : right;
+      }
+      continue;
+    }
     int best_count = 0;
     for (int width = hi - lo; width >= kMinFaceNeighbourhood - 1 && best_count == 0; --width) {
       const int half = width / 2;

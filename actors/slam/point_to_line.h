@@ -19,8 +19,12 @@ struct ScanPoint {
 // fitted to the points of the beams within +-10 of each point, on the same unbroken run
 // of returns and within 0.3 m of it. Points whose neighbourhood is too sparse or not line-like (corners, clutter) get no
 // normal (zero vector) and add no information.
+// With `short_faces`, a point whose full window spans two faces takes its normal from
+// the largest window on one side or a narrower centred one that lies on a single face
+// (at least 4 points spanning 8 cm): the faces of pilasters and recesses. Without it,
+// only the full centred window or a full one-sided window counts (the first model).
 // `points` must be in increasing beam order.
-std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points);
+std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, bool short_faces = true);
 
 // Gauss-Newton Hessian H = sum J^T J of the point-to-line error
 // e_i = n_i^T (R p_i + t - q_i) at `pose`, in world units (m, m, rad). H does not depend on
