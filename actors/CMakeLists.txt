@@ -43,6 +43,7 @@ add_library(lsnav_env STATIC
   env/env_benchmark.cc
   env/health_calibration.cc
   env/health_drive.cc
+  env/health_map.cc
   env/nav_env.cc
   env/nav_map.cc
   env/observation.cc

@@ -1,5 +1,6 @@
 #include "cli/calibrate_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -57,7 +58,10 @@ int Run(const CalibrateFlags& flags) {
       dataset, candidates, config.localisation().lost_detector(), flags.target_false_alarms);
   for (const std::string& m : flags.drive.maps) report.add_maps(m);
   for (const std::string& d : flags.drive.drivers) report.add_drivers(d);
-  if (!flags.drive.checkpoint.empty()) report.add_drivers("policy");
+  if (!flags.drive.checkpoint.empty() &&
+      std::find(flags.drive.drivers.begin(), flags.drive.drivers.end(), "policy") == flags.drive.drivers.end()) {
+    report.add_drivers("policy");
+  }
   if (flags.json) {
     std::printf("%s\n", common::ToJson(report).c_str());
     return 0;
@@ -69,6 +73,9 @@ int Run(const CalibrateFlags& flags) {
               "inside are positive\n",
               100 * report.positive_inside_unsafe(), 100 * report.negative_inside_unsafe(),
               100 * report.unsafe_scans_positive());
+  std::printf("  UNSAFE visits of >= 3 m flagged by the configured detector: %d of %d; degrading visits: %d of %d\n",
+              report.unsafe_entries_flagged(), report.unsafe_entries(), report.degrading_unsafe_entries_flagged(),
+              report.degrading_unsafe_entries());
   std::printf("  %-22s %6s %11s %8s %8s %8s %8s %9s %9s %9s\n", "signal", "AUC", "threshold", "FA/100m", "caught",
               "events", "delay m", "flagged", "justified", "bad eps");
   std::printf("  at %.2g false alarms per 100 m of non-degrading travel:\n", flags.target_false_alarms);

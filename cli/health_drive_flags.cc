@@ -1,5 +1,6 @@
 #include "cli/health_drive_flags.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "cli/checkpoint_policy.h"

@@ -7,6 +7,7 @@
 #include "cli/calibrate_command.h"
 #include "cli/config_command.h"
 #include "cli/locdemo_command.h"
+#include "cli/locmap_command.h"
 #include "cli/render_command.h"
 #include "cli/rollout_command.h"
 #include "cli/train_command.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   lsnav::cli::AddRolloutCommand(&app, &exit_code);
   lsnav::cli::AddLocDemoCommand(&app, &exit_code);
   lsnav::cli::AddCalibrateCommand(&app, &exit_code);
+  lsnav::cli::AddLocMapCommand(&app, &exit_code);
   lsnav::cli::AddBenchCommand(&app, &exit_code);
 
   const int parse_code = lsnav::common::ParseCommandLine(&app, argc, argv);

@@ -1,5 +1,5 @@
-// Fig. 6 as acceptance: `lsnav locdemo` for seeds 1-3 shows det C warning before the
-// pose error grows, with the shipped config (threshold from `lsnav calibrate`).
+// Fig. 6 as acceptance: `lsnav locdemo` for seeds 1-3 shows the shipped LOST signal
+// warning before the pose error grows (threshold from `lsnav calibrate`).
 #include <gtest/gtest.h>
 
 #include "tests/temp_path.h"
@@ -24,11 +24,14 @@ lsnav::proto::LocDemoSummary RunLocDemo(int seed) {
 
 class LocDemo : public ::testing::TestWithParam<int> {};
 
-TEST_P(LocDemo, DetCWarnsBeforeTheErrorGrows) {
+TEST_P(LocDemo, TheLostSignalWarnsBeforeTheErrorGrows) {
   const auto s = RunLocDemo(GetParam());
   EXPECT_GT(s.entry_step(), 0);
   EXPECT_GT(s.featureless_step(), s.entry_step());
-  EXPECT_GE(s.det_ratio(), 100);
+  EXPECT_GE(s.det_ratio(), 100);  // the point-to-line det C itself
+  // The threshold sits a factor 2 clear of both, in the signal's own unit.
+  EXPECT_GE(s.margin_above_room(), 2.0) << "room p99 " << s.room_p99_signal();
+  EXPECT_GE(s.margin_below_featureless(), 2.0) << "featureless median " << s.featureless_median_signal();
   EXPECT_LE(s.steps_to_threshold(), 10);
   EXPECT_GE(s.flagged_fraction(), 0.95);
   EXPECT_EQ(s.room_false_alarms(), 0);

@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kPositiveGrowth = 0.05;  // metres: the drift label's (DriftLabelOptions)
 constexpr int kThresholdGrid = 300;
+constexpr double kMinUnsafeVisit = 3.0;  // metres inside an UNSAFE region to count as going down it
 
 proto::DetectionSummary Summary(const HealthDataset& dataset, const std::vector<bool>& flags, double threshold,
                                 const slam::DetectionCounts& c) {
@@ -104,6 +105,31 @@ proto::CalibrationReport CalibrateHealth(const HealthDataset& dataset, const std
   r.set_suggested_threshold(configured_at_target.at_target().threshold());
   r.set_configured_signal(proto::HealthSignal_Name(configured.signal()));
   *r.mutable_configured() = SummariseDetection(dataset, dataset.configured_scores, configured.threshold());
+  // Visits to UNSAFE regions, each judged once it ends.
+  int entries = 0, entries_flagged = 0, degrading = 0, degrading_flagged = 0;
+  size_t begin = 0;
+  bool visit_flagged = false, visit_degrading = false;
+  for (size_t i = 0; i <= dataset.scans.size(); ++i) {
+    const bool inside = i < dataset.scans.size() && dataset.in_unsafe[i];
+    const bool continues = inside && i > 0 && dataset.in_unsafe[i - 1] &&
+                           dataset.scans[i - 1].trajectory == dataset.scans[i].trajectory;
+    if (!continues && i > 0 && dataset.in_unsafe[i - 1]) {
+      if (dataset.scans[i - 1].travel_m - dataset.scans[begin].travel_m >= kMinUnsafeVisit) {
+        ++entries;
+        entries_flagged += visit_flagged;
+      }
+      degrading += visit_degrading;
+      degrading_flagged += visit_degrading && visit_flagged;
+    }
+    if (!inside) continue;
+    if (!continues) begin = i, visit_flagged = false, visit_degrading = false;
+    visit_flagged = visit_flagged || dataset.configured_scores[i] >= configured.threshold();
+    visit_degrading = visit_degrading || dataset.scans[i].label == slam::DriftLabel::kPositive;
+  }
+  r.set_degrading_unsafe_entries(degrading);
+  r.set_degrading_unsafe_entries_flagged(degrading_flagged);
+  r.set_unsafe_entries(entries);
+  r.set_unsafe_entries_flagged(entries_flagged);
   return r;
 }
 

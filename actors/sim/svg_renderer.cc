@@ -81,6 +81,13 @@ std::string RenderSvg(const proto::Map& map, const std::vector<proto::Trajectory
                             proto::RegionKind_Name(r.kind()), fill,
                             r.kind() == proto::UNSAFE ? 0.3 : 0.08));
   }
+  for (const SvgCell& cell : style.cells) {
+    svg += fmt::format(
+        "<rect class=\"cell\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" "
+        "fill-opacity=\"{:.2f}\"><title>{}</title></rect>\n",
+        c.X(cell.x), c.Y(cell.y + cell.size), cell.size * c.scale(), cell.size * c.scale(), cell.fill, cell.opacity,
+        Escape(cell.title));
+  }
   for (const proto::Wall& w : map.walls()) {
     if (w.has_rectangle()) svg += Rect(c, w.rectangle(), "class=\"solid\" fill=\"#bbbbbb\"");
   }
@@ -124,6 +131,11 @@ std::string RenderSvg(const proto::Map& map, const std::vector<proto::Trajectory
       "stroke=\"black\" stroke-width=\"3\"/>\n<text x=\"{3:.1f}\" y=\"{4:.1f}\">1 m</text>\n",
       kMargin, bar_y, kMargin + c.scale(), kMargin + c.scale() + 6, bar_y + 4);
   double legend_x = kMargin + c.scale() + 50;
+  if (!style.caption.empty()) {
+    svg += fmt::format("<text class=\"caption\" x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n</svg>\n", legend_x,
+                       bar_y + 4, Escape(style.caption));
+    return svg;
+  }
   for (proto::Outcome o : {proto::SUCCESS, proto::COLLISION, proto::LOST, proto::FALSE_ARRIVAL,
                            proto::TIMEOUT}) {
     svg += fmt::format(

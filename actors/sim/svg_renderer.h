@@ -8,11 +8,24 @@
 
 namespace lsnav::actors::sim {
 
+// A filled square drawn over the regions and under the walls: one cell of a per-cell
+// statistic (lsnav locmap).
+struct SvgCell {
+  /// metres: the lower-left corner and the side
+  double x = 0, y = 0, size = 0.25;
+  std::string fill;
+  double opacity = 1;
+  std::string title;  // shown on hover
+};
+
 struct SvgStyle {
   /// pixels per metre
   double scale = 40;
   /// metres; radius of goal circles
   double goal_tolerance = 0.2;
+  std::vector<SvgCell> cells;
+  // A line of text under the map instead of the outcome legend (empty: the legend).
+  std::string caption;
 };
 
 // Draws a map as a standalone SVG document: walls, solid boxes, regions (unsafe in

@@ -97,13 +97,20 @@ ThresholdChoice ChooseThreshold(const std::vector<LabelledScan>& scans, const st
                                 double max_false_alarms_per_100m, double positive_growth_m, int grid_size) {
   std::vector<double> sorted = scores;
   std::sort(sorted.begin(), sorted.end());
+  // Quantiles of the scores, and as many log-spaced values from the median up: the
+  // scores cluster (quiet travel low, corridors high) and the threshold that matters
+  // often falls in the gap between the clusters, where quantiles leave no grid point.
   std::vector<double> grid;
   for (int g = 0; g < grid_size && !sorted.empty(); ++g) {
-    // Denser near the top, where thresholds that stay quiet on ordinary travel sit.
-    const double q = 1.0 - std::pow(1.0 - static_cast<double>(g) / grid_size, 2.0);
-    const double t = sorted[std::min(sorted.size() - 1, static_cast<size_t>(q * sorted.size()))];
-    if (grid.empty() || t > grid.back()) grid.push_back(t);
+    grid.push_back(sorted[std::min(sorted.size() - 1, static_cast<size_t>(g * sorted.size() / grid_size))]);
   }
+  const double low = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+  if (low > 0 && sorted.back() > low) {
+    const double ratio = std::pow(sorted.back() / low, 1.0 / grid_size);
+    for (int g = 0; g <= grid_size; ++g) grid.push_back(low * std::pow(ratio, g));
+  }
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
   ThresholdChoice best;
   best.threshold = sorted.empty() ? 1.0 : std::nextafter(sorted.back(), std::numeric_limits<double>::max());
   best.counts = CountDetections(scans, Flags(scores, best.threshold), positive_growth_m);

@@ -58,7 +58,8 @@ struct ThresholdChoice {
   DetectionCounts counts;
 };
 
-// The lowest threshold, among `grid_size` quantiles of the scores, at which this and
+// The lowest threshold, among `grid_size` quantiles of the scores and as many log-spaced
+// values above their median, at which this and
 // every higher grid threshold give at most `max_false_alarms_per_100m`. (False alarms
 // are not monotonic in the threshold: raising it can split one flagged run in two.)
 ThresholdChoice ChooseThreshold(const std::vector<LabelledScan>& scans, const std::vector<double>& scores,
