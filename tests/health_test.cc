@@ -55,6 +55,15 @@ TEST(Calibrate, AnUnknownDriverIsOneClearLine) {
   EXPECT_NE(run.out.find("unknown driver 'bogus'"), std::string::npos) << run.out;
 }
 
+TEST(Config, TheOldThresholdFieldIsRejectedByName) {
+  const std::string file = lsnav::tests::TempPath("old.textproto");
+  Execute("sed 's/  lost_termination: true/  det_threshold: 1.2e-16\\n  lost_termination: true/' configs/paper.textproto > " +
+          file);
+  const auto run = Execute(std::string(LSNAV_BIN) + " config check " + file);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.out.find("det_threshold"), std::string::npos) << run.out;
+}
+
 TEST(Rollout, TheGoalSeekerCrossesThePilasteredCorridorWithTheScanMatcherPose) {
   const auto s = RunJson<lsnav::proto::RolloutSummary>(
       "rollout --map pilaster_corridor --scenario all --episodes 40 --policy goal_seeker --pose scan_matcher");

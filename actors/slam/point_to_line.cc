@@ -14,8 +14,8 @@ constexpr double kMaxNeighbourDistance = 0.3;  // metres
 constexpr int kMinNeighbourhood = 5;           // points, the point itself included
 // A face shorter than a full window (a pilaster's, a recess's) needs fewer points, but
 // they must span enough of it that 1 cm of range noise cannot tilt their line much.
-constexpr int kMinFaceNeighbourhood = 4;
-constexpr double kMinFaceSpan = 0.08;  // metres
+constexpr int kMinFaceNeighbourhood = 3;
+constexpr double kMinFaceSpan = 0.10;  // metres
 constexpr double kMaxLineness = 0.02;          // smaller / larger scatter eigenvalue
 
 }  // namespace

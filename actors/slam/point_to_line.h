@@ -21,7 +21,7 @@ struct ScanPoint {
 // normal (zero vector) and add no information.
 // With `short_faces`, a point whose full window spans two faces takes its normal from
 // the largest window on one side or a narrower centred one that lies on a single face
-// (at least 4 points spanning 8 cm): the faces of pilasters and recesses. Without it,
+// (at least 3 points spanning 10 cm): the faces of pilasters and recesses. Without it,
 // only the full centred window or a full one-sided window counts (the first model).
 // `points` must be in increasing beam order.
 std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, bool short_faces = true);
