@@ -91,7 +91,10 @@ std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& point
       continue;
     }
     int best_count = 0;
-    for (int width = hi - lo; width >= kMinFaceNeighbourhood - 1 && best_count == 0; --width) {
+    // Widths shrink geometrically: most points that fail here are clutter where no
+    // window passes, and trying every width cost more than the rest of the covariance.
+    for (int width = hi - lo; width >= kMinFaceNeighbourhood - 1 && best_count == 0;
+         width = width > kMinFaceNeighbourhood - 1 ? std::max(kMinFaceNeighbourhood - 1, width * 3 / 4) : -1) {
       const int half = width / 2;
       const std::array<std::pair<int, int>, 3> windows = {
           std::pair{std::max(lo, i - half), std::min(hi, i + half)}, std::pair{std::max(lo, i - width), i},
