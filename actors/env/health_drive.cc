@@ -40,8 +40,7 @@ class Recorder {
     dataset_->configured_scores.push_back(estimate.health_score);
     for (size_t c = 0; c < detectors_.size(); ++c) {
       const bool map_gradient = candidates_[c].covariance_model == proto::MAP_GRADIENT;
-      detectors_[c].Update(map_gradient ? estimate.map_gradient_hessian : estimate.point_to_line_hessian,
-                           estimate.matched_pose);
+      detectors_[c].Update(map_gradient ? estimate.map_gradient : estimate.point_to_line, estimate.matched_pose);
       dataset_->candidate_scores[c].push_back(detectors_[c].score());
     }
   }

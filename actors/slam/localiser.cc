@@ -90,11 +90,9 @@ LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common:
   estimate.matched_pose = match.pose;
   const bool use_map_gradient = options_.covariance_model() == proto::MAP_GRADIENT;
   estimate.covariance = use_map_gradient ? map_gradient : line;
-  estimate.log10_det_map_gradient = map_gradient.log10_det;
-  estimate.log10_det_point_to_line = line.log10_det;
-  estimate.map_gradient_hessian = match.map_gradient_hessian;
-  estimate.point_to_line_hessian = point_to_line;
-  detector_.Update(use_map_gradient ? match.map_gradient_hessian : point_to_line, match.pose);
+  estimate.map_gradient = map_gradient;
+  estimate.point_to_line = line;
+  detector_.Update(estimate.covariance, match.pose);
   estimate.health_signal = detector_.signal();
   estimate.health_score = detector_.score();
   estimate.lost = detector_.lost();

@@ -24,10 +24,8 @@ struct LocalisationEstimate {
   common::Pose2 pose;             // what the agent is told
   common::Pose2 matched_pose;     // the scan matcher's estimate (= pose unless GROUND_TRUTH)
   PoseCovariance covariance;      // of the configured covariance_model
-  double log10_det_map_gradient;  // both models, always, for analysis
-  double log10_det_point_to_line;
-  Eigen::Matrix3d map_gradient_hessian;  // both Hessians, so that tools can compare
-  Eigen::Matrix3d point_to_line_hessian; // detectors on the same scans
+  PoseCovariance map_gradient;    // both models, always, so that tools can compare
+  PoseCovariance point_to_line;   // models and detectors on the same scans
   double health_signal;           // the LOST detector's signal and its decision
   double health_score;
   bool lost;

@@ -1,14 +1,11 @@
 #include "actors/slam/lost_detector.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
-
-#include "actors/slam/pose_covariance.h"
 
 namespace lsnav::actors::slam {
 namespace {
@@ -19,15 +16,6 @@ Eigen::Matrix3d Symmetric(const Eigen::Matrix3d& m) {
 }
 
 }  // namespace
-
-Eigen::Matrix3d CovarianceMatrix(const Eigen::Matrix3d& hessian, double sigma) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(Symmetric(hessian));
-  Eigen::Vector3d variances;
-  for (int i = 0; i < 3; ++i) {
-    variances[i] = 2 * sigma * sigma / std::max(solver.eigenvalues()[i], kMinHessianEigenvalue);
-  }
-  return solver.eigenvectors() * variances.asDiagonal() * solver.eigenvectors().transpose();
-}
 
 double WorstPositionStd(const Eigen::Matrix3d& covariance) {
   // The larger eigenvalue of a symmetric 2x2 block, in closed form.
@@ -53,21 +41,21 @@ void LostDetector::Reset(const common::Pose2& spawn) {
   score_ = 0;
 }
 
-double LostDetector::ScanSignal(const Eigen::Matrix3d& hessian) {
+double LostDetector::ScanSignal(const PoseCovariance& scan) {
   switch (options_.signal()) {
-    case proto::DET_C: return CovarianceFromHessian(hessian, std::sqrt(sigma2_)).det;
-    case proto::WORST_STD: return WorstPositionStd(CovarianceMatrix(hessian, std::sqrt(sigma2_)));
+    case proto::DET_C: return scan.det;
+    case proto::WORST_STD: return WorstPositionStd(CovarianceMatrix(scan));
     case proto::FILTERED_WORST_STD: {
       // Information form: the prior's information plus this scan's, H / (2 sigma^2).
       const Eigen::Matrix3d prior = filter_covariance_.inverse();
-      filter_covariance_ = (prior + Symmetric(hessian) / (2 * sigma2_)).inverse();
+      filter_covariance_ = (prior + Symmetric(scan.hessian) / (2 * sigma2_)).inverse();
       return WorstPositionStd(filter_covariance_);
     }
     default: return 0;  // the config check rejects an unset signal
   }
 }
 
-void LostDetector::Update(const Eigen::Matrix3d& hessian, const common::Pose2& estimate) {
+void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estimate) {
   if (options_.signal() == proto::FILTERED_WORST_STD) {
     const double moved = (estimate.position() - last_estimate_.position()).norm();
     const double turned = std::abs(common::NormalizeAngle(estimate.theta - last_estimate_.theta));
@@ -77,7 +65,7 @@ void LostDetector::Update(const Eigen::Matrix3d& hessian, const common::Pose2& e
                                                      options_.process_noise_rad2_per_rad() * turned + floor);
   }
   last_estimate_ = estimate;
-  signal_ = ScanSignal(hessian);
+  signal_ = ScanSignal(scan);
   if (!std::isfinite(signal_)) signal_ = std::numeric_limits<double>::max();
 
   window_[next_] = signal_;

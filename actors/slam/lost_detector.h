@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "actors/slam/pose_covariance.h"
 #include "common/math/pose2.h"
 #include "lsnav/proto/config.pb.h"
 
@@ -21,9 +22,10 @@ class LostDetector {
 
   // A new episode: the robot knows its spawn pose.
   void Reset(const common::Pose2& spawn);
-  // One scan: its matching Hessian in world units and the pose the matcher estimated
-  // (the filter's process noise follows the estimate's own motion, never the truth).
-  void Update(const Eigen::Matrix3d& hessian, const common::Pose2& estimate);
+  // One scan: the covariance of its matching Hessian (the Localiser has already
+  // decomposed it) and the pose the matcher estimated (the filter's process noise
+  // follows the estimate's own motion, never the truth).
+  void Update(const PoseCovariance& scan, const common::Pose2& estimate);
 
   // The configured signal of the last scan, before persistence, in its own unit.
   double signal() const { return signal_; }
@@ -37,7 +39,7 @@ class LostDetector {
   const proto::LostDetectorOptions& options() const { return options_; }
 
  private:
-  double ScanSignal(const Eigen::Matrix3d& hessian);
+  double ScanSignal(const PoseCovariance& scan);
 
   const proto::LostDetectorOptions options_;
   const double sigma2_;
@@ -50,10 +52,6 @@ class LostDetector {
   double signal_ = 0;
   double score_ = 0;
 };
-
-// The covariance C = (H/2)^-1 sigma^2 with H's eigenvalues floored as in
-// CovarianceFromHessian, so that a singular H gives a huge, finite C.
-Eigen::Matrix3d CovarianceMatrix(const Eigen::Matrix3d& hessian, double sigma);
 
 // sqrt of the largest eigenvalue of a covariance's 2x2 translation block (metres).
 double WorstPositionStd(const Eigen::Matrix3d& covariance);

@@ -25,4 +25,8 @@ PoseCovariance CovarianceFromHessian(const Eigen::Matrix3d& hessian, double sigm
   return result;
 }
 
+Eigen::Matrix3d CovarianceMatrix(const PoseCovariance& c) {
+  return c.hessian_eigenvectors * c.covariance_eigenvalues.asDiagonal() * c.hessian_eigenvectors.transpose();
+}
+
 }  // namespace lsnav::actors::slam

@@ -23,4 +23,7 @@ inline constexpr double kMinHessianEigenvalue = 1e-9;
 // neither underflows in a well-constrained room nor overflows in a corridor.
 PoseCovariance CovarianceFromHessian(const Eigen::Matrix3d& hessian, double sigma);
 
+// C itself, from the decomposition CovarianceFromHessian already made.
+Eigen::Matrix3d CovarianceMatrix(const PoseCovariance& covariance);
+
 }  // namespace lsnav::actors::slam
