@@ -1,18 +1,15 @@
 #include "actors/env/health_calibration.h"
 
-#include <set>
-
 #include "common/math/statistics.h"
 
 namespace lsnav::actors::env {
 namespace {
 
-constexpr double kPositiveGrowth = 0.05;  // metres: the drift label's (DriftLabelOptions)
+const double kPositiveGrowth = slam::DriftLabelOptions().positive_growth_m;
 constexpr int kThresholdGrid = 300;
 constexpr double kMinUnsafeVisit = 3.0;  // metres inside an UNSAFE region to count as going down it
 
-proto::DetectionSummary Summary(const HealthDataset& dataset, const std::vector<bool>& flags, double threshold,
-                                const slam::DetectionCounts& c) {
+proto::DetectionSummary Summary(const HealthDataset& dataset, double threshold, const slam::DetectionCounts& c) {
   proto::DetectionSummary s;
   s.set_threshold(threshold);
   s.set_false_alarms_per_100m(c.FalseAlarmsPer100m());
@@ -26,23 +23,47 @@ proto::DetectionSummary Summary(const HealthDataset& dataset, const std::vector<
   s.set_onsets(c.onsets);
   s.set_justified_onset_fraction(c.onsets > 0 ? static_cast<double>(c.justified_onsets) / c.onsets : 0.0);
   s.set_flagged_travel_fraction(c.travel_m > 0 ? c.flagged_travel_m / c.travel_m : 0.0);
-  std::set<int> unjustified;
-  const auto& scans = dataset.scans;
-  for (size_t i = 0; i < scans.size(); ++i) {
-    const bool onset = flags[i] && (i == 0 || scans[i - 1].trajectory != scans[i].trajectory || !flags[i - 1]);
-    if (onset && scans[i].label != slam::DriftLabel::kPositive) unjustified.insert(scans[i].trajectory);
-  }
   s.set_episodes_with_unjustified_onset(
-      dataset.trajectories > 0 ? static_cast<double>(unjustified.size()) / dataset.trajectories : 0.0);
+      dataset.trajectories > 0 ? static_cast<double>(c.trajectories_with_unjustified_onset) / dataset.trajectories
+                               : 0.0);
   return s;
+}
+
+// Visits to UNSAFE regions, each judged once it ends: those with kMinUnsafeVisit of
+// travel inside, and those with a degrading scan, and how many of each were flagged.
+void JudgeUnsafeVisits(const HealthDataset& dataset, double threshold, proto::CalibrationReport* r) {
+  int entries = 0, entries_flagged = 0, degrading = 0, degrading_flagged = 0;
+  size_t begin = 0;
+  bool visit_flagged = false, visit_degrading = false;
+  for (size_t i = 0; i <= dataset.scans.size(); ++i) {
+    const bool inside = i < dataset.scans.size() && dataset.in_unsafe[i];
+    const bool continues = inside && i > 0 && dataset.in_unsafe[i - 1] &&
+                           dataset.scans[i - 1].trajectory == dataset.scans[i].trajectory;
+    if (!continues && i > 0 && dataset.in_unsafe[i - 1]) {
+      if (dataset.scans[i - 1].travel_m - dataset.scans[begin].travel_m >= kMinUnsafeVisit) {
+        ++entries;
+        entries_flagged += visit_flagged;
+      }
+      degrading += visit_degrading;
+      degrading_flagged += visit_degrading && visit_flagged;
+    }
+    if (!inside) continue;
+    if (!continues) begin = i, visit_flagged = false, visit_degrading = false;
+    visit_flagged = visit_flagged || dataset.configured_scores[i] >= threshold;
+    visit_degrading = visit_degrading || dataset.scans[i].label == slam::DriftLabel::kPositive;
+  }
+  r->set_unsafe_entries(entries);
+  r->set_unsafe_entries_flagged(entries_flagged);
+  r->set_degrading_unsafe_entries(degrading);
+  r->set_degrading_unsafe_entries_flagged(degrading_flagged);
 }
 
 }  // namespace
 
 proto::DetectionSummary SummariseDetection(const HealthDataset& dataset, const std::vector<double>& scores,
                                            double threshold) {
-  const std::vector<bool> flags = slam::Flags(scores, threshold);
-  return Summary(dataset, flags, threshold, slam::CountDetections(dataset.scans, flags, kPositiveGrowth));
+  return Summary(dataset, threshold,
+                 slam::CountDetections(dataset.scans, slam::Flags(scores, threshold), kPositiveGrowth));
 }
 
 proto::CalibrationReport CalibrateHealth(const HealthDataset& dataset, const std::vector<HealthCandidate>& candidates,
@@ -88,8 +109,7 @@ proto::CalibrationReport CalibrateHealth(const HealthDataset& dataset, const std
     c->set_roc_auc(slam::RocAuc(std::move(pos), std::move(neg)));
     const slam::ThresholdChoice choice = slam::ChooseThreshold(dataset.scans, scores, target_false_alarms_per_100m,
                                                                kPositiveGrowth, kThresholdGrid);
-    *c->mutable_at_target() =
-        Summary(dataset, slam::Flags(scores, choice.threshold), choice.threshold, choice.counts);
+    *c->mutable_at_target() = Summary(dataset, choice.threshold, choice.counts);
   };
   for (size_t k = 0; k < candidates.size(); ++k) {
     proto::CandidateReport* c = r.add_candidates();
@@ -105,31 +125,7 @@ proto::CalibrationReport CalibrateHealth(const HealthDataset& dataset, const std
   r.set_suggested_threshold(configured_at_target.at_target().threshold());
   r.set_configured_signal(proto::HealthSignal_Name(configured.signal()));
   *r.mutable_configured() = SummariseDetection(dataset, dataset.configured_scores, configured.threshold());
-  // Visits to UNSAFE regions, each judged once it ends.
-  int entries = 0, entries_flagged = 0, degrading = 0, degrading_flagged = 0;
-  size_t begin = 0;
-  bool visit_flagged = false, visit_degrading = false;
-  for (size_t i = 0; i <= dataset.scans.size(); ++i) {
-    const bool inside = i < dataset.scans.size() && dataset.in_unsafe[i];
-    const bool continues = inside && i > 0 && dataset.in_unsafe[i - 1] &&
-                           dataset.scans[i - 1].trajectory == dataset.scans[i].trajectory;
-    if (!continues && i > 0 && dataset.in_unsafe[i - 1]) {
-      if (dataset.scans[i - 1].travel_m - dataset.scans[begin].travel_m >= kMinUnsafeVisit) {
-        ++entries;
-        entries_flagged += visit_flagged;
-      }
-      degrading += visit_degrading;
-      degrading_flagged += visit_degrading && visit_flagged;
-    }
-    if (!inside) continue;
-    if (!continues) begin = i, visit_flagged = false, visit_degrading = false;
-    visit_flagged = visit_flagged || dataset.configured_scores[i] >= configured.threshold();
-    visit_degrading = visit_degrading || dataset.scans[i].label == slam::DriftLabel::kPositive;
-  }
-  r.set_degrading_unsafe_entries(degrading);
-  r.set_degrading_unsafe_entries_flagged(degrading_flagged);
-  r.set_unsafe_entries(entries);
-  r.set_unsafe_entries_flagged(entries_flagged);
+  JudgeUnsafeVisits(dataset, configured.threshold(), &r);
   return r;
 }
 

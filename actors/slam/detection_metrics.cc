@@ -52,6 +52,7 @@ DetectionCounts CountDetections(const std::vector<LabelledScan>& scans, const st
   DetectionCounts c;
   const size_t n = std::min(scans.size(), flagged.size());
   bool in_event = false;
+  int last_unjustified = -1;  // scans of a trajectory are consecutive
   for (size_t i = 0; i < n; ++i) {
     const bool first = i == 0 || scans[i - 1].trajectory != scans[i].trajectory;
     const double step = first ? 0.0 : scans[i].travel_m - scans[i - 1].travel_m;
@@ -61,7 +62,12 @@ DetectionCounts CountDetections(const std::vector<LabelledScan>& scans, const st
     if (flagged[i] && (first || !flagged[i - 1])) {
       ++c.onsets;
       if (scans[i].label == DriftLabel::kNegative) ++c.false_alarms;
-      if (scans[i].label == DriftLabel::kPositive) ++c.justified_onsets;
+      if (scans[i].label == DriftLabel::kPositive) {
+        ++c.justified_onsets;
+      } else if (last_unjustified != scans[i].trajectory) {
+        last_unjustified = scans[i].trajectory;
+        ++c.trajectories_with_unjustified_onset;
+      }
     }
     if (first) in_event = false;
     if (scans[i].label != DriftLabel::kPositive) {

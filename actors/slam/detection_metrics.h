@@ -38,6 +38,8 @@ struct DetectionCounts {
   // Flag onsets of any label, and those on positive scans.
   int onsets = 0;
   int justified_onsets = 0;
+  // Trajectories with at least one onset on a scan that is not positive.
+  int trajectories_with_unjustified_onset = 0;
   double flagged_travel_m = 0;
   double travel_m = 0;
 

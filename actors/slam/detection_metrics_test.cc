@@ -38,6 +38,7 @@ TEST(DetectionMetrics, AFlagThreeScansIntoTheStretchIsCaughtInTime) {
   EXPECT_EQ(c.false_alarms, 0);  // the flagged run starts on a positive scan
   EXPECT_EQ(c.onsets, 1);
   EXPECT_EQ(c.justified_onsets, 1);
+  EXPECT_EQ(c.trajectories_with_unjustified_onset, 0);
 }
 
 TEST(DetectionMetrics, AFlagAfterFiveCentimetresIsLate) {
@@ -63,6 +64,7 @@ TEST(DetectionMetrics, FalseAlarmsAreOnsetsPer100mOfNegativeTravel) {
   std::vector<bool> flags = FlagRange(scans.size(), {{10, 12}, {20, 21}, {30, 40}, {140 + 50, 140 + 52}});
   const DetectionCounts c = CountDetections(scans, flags, 0.05);
   EXPECT_EQ(c.false_alarms, 4);
+  EXPECT_EQ(c.trajectories_with_unjustified_onset, 2);
   // Negative travel: scans 1-99 and 120-139 of each (the first scan of each adds no travel).
   EXPECT_NEAR(c.negative_travel_m, 2 * (99 + 20) * 0.1, 1e-9);
   EXPECT_NEAR(c.FalseAlarmsPer100m(), 400.0 / (2 * 11.9), 1e-9);
