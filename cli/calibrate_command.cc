@@ -82,6 +82,10 @@ int Run(const CalibrateFlags& flags) {
   for (const proto::CandidateReport& c : report.candidates()) PrintRow(c.name(), c.roc_auc(), c.at_target());
   std::printf("  configured (%s) at its threshold:\n", report.configured_signal().c_str());
   PrintRow(report.configured_signal(), 0, report.configured());
+  std::printf("  its onsets by the label's peak reading (5 cm higher anywhere within 1.5 m): %.1f%% justified, "
+              "%.1f%% of episodes with one that is not\n",
+              100 * report.configured().peak_justified_onset_fraction(),
+              100 * report.configured().episodes_with_peak_unjustified_onset());
   std::printf("  suggested threshold for it: %.4g\n", report.suggested_threshold());
   return 0;
 }

@@ -3,7 +3,8 @@
 # under the old one (single-scan det C >= 1.2e-16, first point-to-line normals), then drive
 # each checkpoint's greedy policy over 200 random `train` episodes with LOST termination
 # off and judge every LOST onset against the drift label (`lsnav calibrate --checkpoint`).
-# Resumable: a finished training run (its summary.json) or evaluation is not redone.
+# Resumable: a finished training run (its summary.json) or evaluation is not redone;
+# delete docs/experiments/lost_signal/<variant>.json to re-evaluate a trained run.
 # Results go to docs/experiments/lost_signal/, stamped with the commit and config hash.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,15 +23,17 @@ for variant in new old; do
   if [ ! -f "$run/summary.json" ]; then
     rm -rf "$run"
     "$lsnav" train --actors 2 --minutes 5 --out "$run" "${local_only[@]}" "${extra[@]}" > "$run.log" 2>&1
+    echo "$commit" > "$run/commit"
   fi
   if [ ! -f "$out/$variant.json" ]; then
     hash=$(sha256sum "$run/config.textproto" | cut -c1-12)
     eval_json=$("$lsnav" calibrate --config "$run/config.textproto" --map train --drivers policy \
                 --checkpoint "$run/checkpoint.pt" --trajectories 200 --json)
-    python3 - "$run/summary.json" "$commit" "$hash" "$variant" > "$out/$variant.json" <<PY
+    python3 - "$run/summary.json" "$commit" "$hash" "$variant" "$(cat "$run/commit")" > "$out/$variant.json" <<PY
 import json, sys
 summary = json.load(open(sys.argv[1]))
-print(json.dumps({"variant": sys.argv[4], "commit": sys.argv[2], "config_sha256": sys.argv[3],
+print(json.dumps({"variant": sys.argv[4], "training_commit": sys.argv[5], "evaluation_commit": sys.argv[2],
+                  "config_sha256": sys.argv[3],
                   "training": summary, "onsets": json.loads('''$eval_json''')}, indent=1))
 PY
   fi

@@ -22,6 +22,12 @@ proto::DetectionSummary Summary(const HealthDataset& dataset, double threshold, 
   s.set_events_caught_in_time(c.EventsCaughtFraction());
   s.set_onsets(c.onsets);
   s.set_justified_onset_fraction(c.onsets > 0 ? static_cast<double>(c.justified_onsets) / c.onsets : 0.0);
+  s.set_peak_justified_onset_fraction(c.onsets > 0 ? static_cast<double>(c.peak_justified_onsets) / c.onsets
+                                                   : 0.0);
+  s.set_episodes_with_peak_unjustified_onset(
+      dataset.trajectories > 0
+          ? static_cast<double>(c.trajectories_with_peak_unjustified_onset) / dataset.trajectories
+          : 0.0);
   s.set_flagged_travel_fraction(c.travel_m > 0 ? c.flagged_travel_m / c.travel_m : 0.0);
   s.set_episodes_with_unjustified_onset(
       dataset.trajectories > 0 ? static_cast<double>(c.trajectories_with_unjustified_onset) / dataset.trajectories

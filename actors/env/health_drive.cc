@@ -51,9 +51,12 @@ class Recorder {
   // Labels the running trajectory and adds its scans.
   void Flush() {
     if (travel_.empty()) return;
+    slam::DriftLabelOptions peak;
+    peak.peak = true;
     const std::vector<slam::DriftLabel> labels = slam::LabelDrift(travel_, error_, {});
+    const std::vector<slam::DriftLabel> peak_labels = slam::LabelDrift(travel_, error_, peak);
     for (size_t i = 0; i < labels.size(); ++i) {
-      dataset_->scans.push_back({dataset_->trajectories, travel_[i], error_[i], labels[i]});
+      dataset_->scans.push_back({dataset_->trajectories, travel_[i], error_[i], labels[i], peak_labels[i]});
     }
     ++dataset_->trajectories;
     travel_.clear();

@@ -52,7 +52,7 @@ DetectionCounts CountDetections(const std::vector<LabelledScan>& scans, const st
   DetectionCounts c;
   const size_t n = std::min(scans.size(), flagged.size());
   bool in_event = false;
-  int last_unjustified = -1;  // scans of a trajectory are consecutive
+  int last_unjustified = -1, last_peak_unjustified = -1;  // scans of a trajectory are consecutive
   for (size_t i = 0; i < n; ++i) {
     const bool first = i == 0 || scans[i - 1].trajectory != scans[i].trajectory;
     const double step = first ? 0.0 : scans[i].travel_m - scans[i - 1].travel_m;
@@ -67,6 +67,12 @@ DetectionCounts CountDetections(const std::vector<LabelledScan>& scans, const st
       } else if (last_unjustified != scans[i].trajectory) {
         last_unjustified = scans[i].trajectory;
         ++c.trajectories_with_unjustified_onset;
+      }
+      if (scans[i].peak_label == DriftLabel::kPositive) {
+        ++c.peak_justified_onsets;
+      } else if (last_peak_unjustified != scans[i].trajectory) {
+        last_peak_unjustified = scans[i].trajectory;
+        ++c.trajectories_with_peak_unjustified_onset;
       }
     }
     if (first) in_event = false;

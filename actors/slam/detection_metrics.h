@@ -15,6 +15,8 @@ struct LabelledScan {
   /// metres between the true and the estimated position
   double error_m = 0;
   DriftLabel label = DriftLabel::kUnlabelled;
+  // The same label's peak reading (DriftLabelOptions::peak), reported beside it.
+  DriftLabel peak_label = DriftLabel::kUnlabelled;
 };
 
 // How a detector's flags compare with the drift label.
@@ -40,6 +42,9 @@ struct DetectionCounts {
   int justified_onsets = 0;
   // Trajectories with at least one onset on a scan that is not positive.
   int trajectories_with_unjustified_onset = 0;
+  // The same two by the label's peak reading.
+  int peak_justified_onsets = 0;
+  int trajectories_with_peak_unjustified_onset = 0;
   double flagged_travel_m = 0;
   double travel_m = 0;
 

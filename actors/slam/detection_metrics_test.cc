@@ -72,6 +72,23 @@ TEST(DetectionMetrics, FalseAlarmsAreOnsetsPer100mOfNegativeTravel) {
   EXPECT_EQ(c.caught_in_time, 0);
 }
 
+TEST(DetectionMetrics, OnsetsAreJudgedByBothReadingsOfTheLabel) {
+  std::vector<LabelledScan> scans = Trajectory(0);
+  // Scans 90-99 are unlabelled by the end-point reading but positive by the peak one.
+  for (LabelledScan& s : scans) s.peak_label = s.label;
+  for (int i = 90; i < 100; ++i) {
+    scans[i].label = DriftLabel::kUnlabelled;
+    scans[i].peak_label = DriftLabel::kPositive;
+  }
+  // Onsets at 92 (unlabelled / peak-positive), 105 (positive by both), 130 (negative).
+  const DetectionCounts c = CountDetections(scans, FlagRange(scans.size(), {{92, 95}, {105, 110}, {130, 131}}), 0.05);
+  EXPECT_EQ(c.onsets, 3);
+  EXPECT_EQ(c.justified_onsets, 1);
+  EXPECT_EQ(c.peak_justified_onsets, 2);
+  EXPECT_EQ(c.trajectories_with_unjustified_onset, 1);
+  EXPECT_EQ(c.trajectories_with_peak_unjustified_onset, 1);
+}
+
 TEST(DetectionMetrics, ChooseThresholdStaysQuietOnNegativeTravelAndCatchesTheStretch) {
   auto scans = Trajectory(0);
   std::vector<double> scores(scans.size(), 0.01);

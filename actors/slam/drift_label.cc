@@ -14,14 +14,14 @@ std::vector<DriftLabel> LabelDrift(const std::vector<double>& travel_m, const st
     while (end < n && travel_m[end] < travel_m[i] + options.horizon_m) ++end;
     const bool horizon_seen = end < n;
     const size_t last = horizon_seen ? end : n - 1;
-    if (error_m[last] - error_m[i] >= options.positive_growth_m) {
-      labels[i] = DriftLabel::kPositive;
-      continue;
-    }
-    if (!horizon_seen) continue;
     double worst = 0;
     for (size_t k = i + 1; k <= last; ++k) worst = std::max(worst, error_m[k] - error_m[i]);
-    if (worst < options.negative_growth_m) labels[i] = DriftLabel::kNegative;
+    const double growth = options.peak ? worst : error_m[last] - error_m[i];
+    if (growth >= options.positive_growth_m) {
+      labels[i] = DriftLabel::kPositive;
+    } else if (horizon_seen && worst < options.negative_growth_m) {
+      labels[i] = DriftLabel::kNegative;
+    }
   }
   return labels;
 }

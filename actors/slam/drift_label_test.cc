@@ -61,6 +61,24 @@ TEST(DriftLabel, ATransientBumpThatRecoversIsNotPositive) {
   EXPECT_EQ(labels[20], DriftLabel::kNegative);
 }
 
+TEST(DriftLabel, ThePeakReadingCallsABumpWithinTheHorizonPositive) {
+  // The estimate jumps 20 cm off and back, as it does from scan to scan in a degenerate
+  // corridor: the end-point reading leaves scan 5 unlabelled, the peak reading does not.
+  std::vector<double> travel, error;
+  for (int i = 0; i <= 40; ++i) {
+    travel.push_back(0.1 * i);
+    error.push_back(i == 12 ? 0.22 : 0.02);
+  }
+  DriftLabelOptions peak;
+  peak.peak = true;
+  EXPECT_EQ(LabelDrift(travel, error, {})[5], DriftLabel::kUnlabelled);
+  const auto labels = LabelDrift(travel, error, peak);
+  EXPECT_EQ(labels[5], DriftLabel::kPositive);
+  EXPECT_EQ(labels[0], DriftLabel::kPositive);   // every horizon from 0 m sees it
+  EXPECT_EQ(labels[12], DriftLabel::kNegative);  // the bump's own scan: the error only falls
+  EXPECT_EQ(labels[20], DriftLabel::kNegative);  // after the bump: flat
+}
+
 TEST(DriftLabel, TurningOnTheSpotDoesNotAdvanceTheHorizon) {
   // 20 scans standing still while the error climbs 6 cm, then 4 m of travel.
   std::vector<double> travel, error;

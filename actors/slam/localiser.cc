@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "actors/slam/degenerate_remap.h"
 #include "actors/slam/point_to_line.h"
 
 namespace lsnav::actors::slam {
@@ -39,7 +40,9 @@ LocalisationEstimate Localiser::Reset(const common::Pose2& spawn, const std::vec
   last_true_pose_ = spawn;
   map_updated_ = true;
   detector_.Reset(spawn);
-  return Estimate(matcher_.Match(points_, spawn), spawn);
+  const MatchResult match = matcher_.Match(points_, spawn);
+  LinearisePointToLine(match.pose);
+  return Estimate(match, spawn);
 }
 
 common::Pose2 Localiser::Guess(const common::Pose2& true_pose) {
@@ -67,23 +70,30 @@ LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const com
   };
   const auto t0 = Clock::now();
   ExtractPoints(scan);
-  const MatchResult match = matcher_.Match(points_, Guess(true_pose));
+  const common::Pose2 guess = Guess(true_pose);
+  MatchResult match = matcher_.Match(points_, guess);
+  const auto t1 = Clock::now();
+  LinearisePointToLine(match.pose);
+  match.pose = RemapUnobservedTranslation(guess, match.pose, point_to_line_hessian_, options_.sigma_m(),
+                                          options_.unobserved_direction_std_m());
   estimate_ = match.pose;
   last_true_pose_ = true_pose;
-  const auto t1 = Clock::now();
-  map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);
-  const auto t2 = Clock::now();
   const LocalisationEstimate estimate = Estimate(match, true_pose);
+  const auto t2 = Clock::now();
+  map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);
   const auto t3 = Clock::now();
-  timing_ = {micros(t0, t1), micros(t2, t3), map_updated_ ? micros(t1, t2) : 0.0};
+  timing_ = {micros(t0, t1), micros(t1, t2), map_updated_ ? micros(t2, t3) : 0.0};
   return estimate;
 }
 
-LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
+void Localiser::LinearisePointToLine(const common::Pose2& pose) {
   const std::vector<Eigen::Vector2d> normals = EstimateNormals(scan_points_, options_.point_to_line_short_faces());
-  const Eigen::Matrix3d point_to_line = PointToLineHessian(scan_points_, normals, match.pose);
+  point_to_line_hessian_ = PointToLineHessian(scan_points_, normals, pose);
+}
+
+LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
   const PoseCovariance map_gradient = CovarianceFromHessian(match.map_gradient_hessian, options_.sigma_m());
-  const PoseCovariance line = CovarianceFromHessian(point_to_line, options_.sigma_m());
+  const PoseCovariance line = CovarianceFromHessian(point_to_line_hessian_, options_.sigma_m());
 
   LocalisationEstimate estimate;
   estimate.pose = options_.pose_source() == proto::GROUND_TRUTH ? true_pose : match.pose;

@@ -55,6 +55,9 @@ class Localiser {
 
  private:
   void ExtractPoints(const std::vector<float>& scan);
+  // The point-to-line Hessian of the current scan at `pose`; a translation leaves it
+  // unchanged, so the remapped pose shares it.
+  void LinearisePointToLine(const common::Pose2& pose);
   LocalisationEstimate Estimate(const MatchResult& match, const common::Pose2& true_pose);
   common::Pose2 Guess(const common::Pose2& true_pose);
 
@@ -67,6 +70,7 @@ class Localiser {
   common::Pose2 last_true_pose_;
   bool map_updated_ = false;
   LocaliserTiming timing_;
+  Eigen::Matrix3d point_to_line_hessian_ = Eigen::Matrix3d::Zero();
   std::vector<ScanPoint> scan_points_;
   std::vector<Eigen::Vector2d> points_;
   std::vector<Eigen::Vector2d> unit_;  // beam directions in the robot frame

@@ -109,6 +109,7 @@ void ValidateLocalisation(const proto::LocalisationOptions& o, const Rules& r) {
   r.Positive("sigma_m", o.sigma_m());
   r.NonNegative("odometry.distance_noise_fraction", o.odometry().distance_noise_fraction());
   r.NonNegative("odometry.angle_noise_fraction", o.odometry().angle_noise_fraction());
+  r.NonNegative("unobserved_direction_std_m", o.unobserved_direction_std_m());
   ValidateScanMatcher(o.scan_matcher(), r.Sub("scan_matcher"));
   ValidateLostDetector(o.lost_detector(), r.Sub("lost_detector"));
 }
