@@ -11,6 +11,7 @@ add_library(lsnav_common STATIC
   math/statistics.cc
   nn/eigen_q_network.cc
   rl/sequence_builder.cc
+  rl/sequence_check.cc
   nn/network_layout.cc
   plot/line_chart.cc)
 target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
@@ -34,5 +35,5 @@ lsnav_add_test(transport_test
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/text_proto_file_test.cc
-          math/statistics_test.cc rl/sequence_builder_test.cc
+          math/statistics_test.cc rl/sequence_builder_test.cc rl/sequence_check_test.cc
   LIBS lsnav_common)

@@ -72,6 +72,8 @@ struct DistributedLearner::Impl {
     status.set_wall_seconds(run->seconds());
     status.set_success_rate_last_100(run->success_rate());
     status.set_weights_published_at(weights_published_at);
+    status.set_skipped_updates(run->skipped_updates());
+    status.set_weights_withheld(run->weights_withheld());
     std::string error;
     if (!common::WriteJsonFile(run->out_dir() + "/status.json", status, &error)) spdlog::warn("{}", error);
   }

@@ -6,6 +6,7 @@
 #include <google/protobuf/text_format.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "learner/n_step.h"
@@ -131,7 +132,16 @@ UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::ve
 
   model_->optimizer.zero_grad();
   loss.backward();
-  torch::nn::utils::clip_grad_norm_(model_->online->parameters(), learner.max_grad_norm());
+  const double grad_norm = torch::nn::utils::clip_grad_norm_(model_->online->parameters(), learner.max_grad_norm());
+  const double loss_value = loss.item<double>();
+  if (!std::isfinite(loss_value) || !std::isfinite(grad_norm)) {
+    model_->optimizer.zero_grad();
+    ++skipped_updates_;
+    UpdateStats skipped;
+    skipped.applied = false;
+    skipped.loss = loss_value;
+    return skipped;
+  }
   model_->optimizer.step();
   ++updates_;
   if (updates_ % learner.target_update_period() == 0) model_->target->FromFlat(layout_, model_->online->ToFlat(layout_));
@@ -156,7 +166,7 @@ UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::ve
     count += n;
   }
   UpdateStats stats;
-  stats.loss = loss.item<double>();
+  stats.loss = loss_value;
   stats.mean_q = (taken.detach() * mask).sum().item<double>() / std::max(1.0, count);
   stats.mean_abs_td = count > 0 ? total_abs / count : 0;
   return stats;

@@ -11,6 +11,8 @@
 namespace lsnav::learner {
 
 struct UpdateStats {
+  // false: the loss or the gradient was not finite, and the update was skipped.
+  bool applied = true;
   double loss = 0;
   double mean_q = 0;
   double mean_abs_td = 0;
@@ -27,12 +29,15 @@ class Trainer {
   ~Trainer();
 
   // One update on a sampled batch; fills one new priority per sequence,
-  // eta * max|delta| + (1 - eta) * mean|delta| over its trained steps.
+  // eta * max|delta| + (1 - eta) * mean|delta| over its trained steps. A batch whose loss
+  // or gradient is not finite changes nothing (no step, no priorities, no update count)
+  // and is counted in skipped_updates(): one bad batch must not turn every weight NaN.
   UpdateStats Update(const std::vector<SampledSequence>& batch, std::vector<double>* priorities);
 
   std::vector<float> OnlineWeights() const;
   const common::NetworkLayout& layout() const { return layout_; }
   int64_t updates() const { return updates_; }
+  int64_t skipped_updates() const { return skipped_updates_; }
 
   // Checkpoints hold the model, the target, the optimiser, the update count and the
   // config, written atomically (temporary file, fsync, rename). Load fails with one
@@ -49,6 +54,7 @@ class Trainer {
   const common::NetworkLayout layout_;
   std::unique_ptr<Model> model_;
   int64_t updates_ = 0;
+  int64_t skipped_updates_ = 0;
 };
 
 }  // namespace lsnav::learner

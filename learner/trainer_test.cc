@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <random>
 
 #include "common/config/experiment_config.h"
@@ -43,6 +44,31 @@ std::vector<SampledSequence> BanditBatch(const proto::ExperimentConfig& config, 
     batch.push_back({b, 1.0, std::move(s)});
   }
   return batch;
+}
+
+TEST(Trainer, ANonFiniteBatchIsSkippedAndLeavesTheWeightsFinite) {
+  // A reward of 3e38 squares to infinity in the Huber loss; past ingest validation this
+  // is the trainer's own guard (finding 2 of the hostile-input issue).
+  const auto config = Config({"replay.sequence_length=12", "replay.burn_in=2", "replay.sequence_overlap=6",
+                              "learner.batch_size=8"});
+  Trainer trainer(config, 1);
+  std::mt19937_64 rng(3);
+  std::vector<double> priorities;
+  ASSERT_TRUE(trainer.Update(BanditBatch(config, &rng), &priorities).applied);
+  const std::vector<float> before = trainer.OnlineWeights();
+  std::vector<SampledSequence> poisoned = BanditBatch(config, &rng);
+  for (float& r : poisoned[0].sequence.rewards) r = 3e38f;
+  priorities.assign(3, 7.0);
+  const UpdateStats stats = trainer.Update(poisoned, &priorities);
+  EXPECT_FALSE(stats.applied);
+  EXPECT_EQ(trainer.updates(), 1);
+  EXPECT_EQ(trainer.skipped_updates(), 1);
+  EXPECT_EQ(trainer.OnlineWeights(), before);
+  EXPECT_EQ(priorities, std::vector<double>(3, 7.0));  // left alone
+  // Training carries on from the same weights.
+  EXPECT_TRUE(trainer.Update(BanditBatch(config, &rng), &priorities).applied);
+  EXPECT_EQ(trainer.updates(), 2);
+  for (float w : trainer.OnlineWeights()) ASSERT_TRUE(std::isfinite(w));
 }
 
 TEST(Trainer, LearnsAOneStepBandit) {

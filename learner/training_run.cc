@@ -7,6 +7,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +60,8 @@ struct TrainingRun::State {
   std::atomic<int64_t> updates{0};
   std::atomic<uint64_t> weights_version{0};
   std::atomic<int64_t> starved_ns{0};  // the training thread waiting for data
+  std::atomic<int64_t> skipped_updates{0};
+  std::atomic<int64_t> weights_withheld{0};
   int64_t resumed_from = 0;
   double clock_offset = 0;  // a resumed run's clock continues from its last record
   Clock::time_point start = Clock::now();
@@ -126,8 +129,20 @@ std::unique_ptr<TrainingRun> TrainingRun::Open(const proto::ExperimentConfig& co
 
 void TrainingRun::Start() {
   s_->start = Clock::now();
-  if (s_->weights) s_->weights(s_->trainer.updates(), s_->trainer.OnlineWeights());
+  Broadcast();
   s_->training = std::thread([this] { Train(); });
+}
+
+bool TrainingRun::Broadcast() {
+  const std::vector<float> weights = s_->trainer.OnlineWeights();
+  if (!std::all_of(weights.begin(), weights.end(), [](float w) { return std::isfinite(w); })) {
+    // Actors refuse them too; a learner that got here must not overwrite their policy.
+    if (s_->weights_withheld++ == 0) spdlog::error("the online weights are not finite: not broadcasting them");
+    return false;
+  }
+  if (s_->weights) s_->weights(s_->trainer.updates(), weights);
+  s_->weights_version = s_->trainer.updates();
+  return true;
 }
 
 void TrainingRun::Train() {
@@ -141,16 +156,16 @@ void TrainingRun::Train() {
     const bool sampled = s_->replay.Sample(learner.batch_size(), kWait, &batch);
     s_->starved_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - asked).count();
     if (!sampled) continue;
-    s_->trainer.Update(batch, &priorities);
+    if (!s_->trainer.Update(batch, &priorities).applied) {
+      if (s_->skipped_updates++ == 0) spdlog::warn("a batch with a non-finite loss or gradient was skipped");
+      continue;
+    }
     keys.clear();
     for (const auto& sampled : batch) keys.push_back(sampled.key);
     s_->replay.UpdatePriorities(keys, priorities);
     s_->updates = s_->trainer.updates();
-    if (s_->trainer.updates() % learner.publish_weights_every() == 0) {
-      if (s_->weights) s_->weights(s_->trainer.updates(), s_->trainer.OnlineWeights());
-      s_->weights_version = s_->trainer.updates();
-    }
-    if (std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= learner.checkpoint_period_s()) {
+    const bool finite = s_->trainer.updates() % learner.publish_weights_every() != 0 || Broadcast();
+    if (finite && std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= learner.checkpoint_period_s()) {
       std::string error;
       if (!s_->trainer.Save(s_->out_dir + "/checkpoint.pt", &error)) spdlog::error("{}", error);
       last_checkpoint = Clock::now();
@@ -255,6 +270,8 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   summary->set_best_success_rate_last_100(best);
   summary->set_weights_version_final(s_->weights_version);
   summary->set_resumed_from_update(s_->resumed_from);
+  summary->set_skipped_updates(s_->skipped_updates);
+  summary->set_weights_withheld(s_->weights_withheld);
   common::LineChart curve("rate over the last 100 episodes", "seconds");
   curve.AddSeries("success", s_->curve_seconds, s_->curve_success, "#2e9e44");
   curve.AddSeries("lost", s_->curve_seconds, s_->curve_lost, "#d62728");
@@ -270,6 +287,8 @@ bool TrainingRun::WriteSummary(const proto::TrainingSummary& summary, std::strin
 bool TrainingRun::stopped() const { return s_->stopped; }
 int64_t TrainingRun::updates() const { return s_->updates; }
 uint64_t TrainingRun::weights_version() const { return s_->weights_version; }
+int64_t TrainingRun::skipped_updates() const { return s_->skipped_updates; }
+int64_t TrainingRun::weights_withheld() const { return s_->weights_withheld; }
 int64_t TrainingRun::episodes() const {
   std::lock_guard<std::mutex> lock(s_->records_mutex);
   return s_->episodes;

@@ -60,6 +60,8 @@ class TrainingRun {
   bool stopped() const;
   int64_t updates() const;
   uint64_t weights_version() const;
+  int64_t skipped_updates() const;
+  int64_t weights_withheld() const;
   int64_t episodes() const;
   double success_rate() const;
   double seconds() const;
@@ -69,6 +71,8 @@ class TrainingRun {
   struct State;
   explicit TrainingRun(std::unique_ptr<State> state);
   void Train();
+  // Hands the online weights to the sink unless they are not finite (then counted).
+  bool Broadcast();
   std::unique_ptr<State> s_;
 };
 

@@ -38,17 +38,7 @@ void NewestProgress(Qos* qos) {
   qos->history().depth = 1;
 }
 
-bool AllFinite(const std::vector<float>& v) {
-  return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
-}
-
 }  // namespace
-
-SequenceShape SequenceShapeOf(const proto::ExperimentConfig& config) {
-  const auto& network = config.network();
-  return SequenceShape{config.replay().sequence_length(), network.input_size(),
-                       network.recurrent() ? network.lstm_hidden_size() : 0, NetworkLayout(network).hash()};
-}
 
 struct SequencePublisher::Impl : public dds::DataReaderListener {
   // Picks this session's count out of the learner's report.
@@ -178,9 +168,8 @@ int SequencePublisher::matched() const {
 }
 
 struct SequenceSubscriber::Impl {
-  // Validates `s`; false (and counted) if it must not be trusted.
-  bool Accept(const lsnav::dds::SequenceSample& s) {
-    const size_t length = shape.length, obs = shape.observation_size, hidden = shape.hidden_size;
+  // Converts `s` into `out` if it may be trusted; false (and counted) if not.
+  bool Accept(lsnav::dds::SequenceSample& s, Sequence* out) {
     auto reject = [&](const char* reason) {
       // Named only on rejection: this runs for every sample.
       rejections.Reject(reason, "actor " + std::to_string(s.actor_id()) + " #" + std::to_string(s.sequence_number()));
@@ -189,15 +178,8 @@ struct SequenceSubscriber::Impl {
     if (s.experiment_id() != experiment_id) return reject("experiment_id");
     if (s.schema_version() != kSchemaVersion) return reject("schema_version");
     if (s.layout_hash() != shape.layout_hash) return reject("layout_hash");
-    if (s.length() != length || s.observation_size() != obs || s.observations().size() != (length + 1) * obs ||
-        s.actions().size() != length || s.rewards().size() != length || s.discounts().size() != length ||
-        s.valid().size() != length || s.initial_h().size() != hidden || s.initial_c().size() != hidden) {
-      return reject("shape");
-    }
-    if (!AllFinite(s.observations()) || !AllFinite(s.rewards()) || !AllFinite(s.discounts()) ||
-        !AllFinite(s.initial_h()) || !AllFinite(s.initial_c()) || !std::isfinite(s.priority())) {
-      return reject("non_finite");
-    }
+    Convert(s, out);
+    if (const char* reason = SequenceRejection(*out, shape)) return reject(reason);
     std::lock_guard<std::mutex> lock(mutex);
     uint64_t& last = last_number[{s.actor_id(), s.session()}];
     if (s.sequence_number() <= last) return reject("duplicate_or_out_of_order");
@@ -207,8 +189,8 @@ struct SequenceSubscriber::Impl {
   }
 
   static void Convert(lsnav::dds::SequenceSample& s, Sequence* out) {
-    out->length = s.length();
-    out->observation_size = s.observation_size();
+    out->length = static_cast<int>(s.length());
+    out->observation_size = static_cast<int>(s.observation_size());
     out->observations = std::move(s.observations());
     out->actions.assign(s.actions().begin(), s.actions().end());
     out->rewards = std::move(s.rewards());
@@ -282,11 +264,9 @@ bool SequenceSubscriber::Take(std::chrono::milliseconds timeout, Sequence* seque
       if (!info.valid_data) continue;
       ++impl_->taken[s.session()];  // rejected samples free their credit too
       impl_->unreported = true;
-      const bool valid = impl_->Accept(s);
+      const bool valid = impl_->Accept(s, sequence);
       impl_->ReportProgress(true);
-      if (!valid) continue;
-      Impl::Convert(s, sequence);
-      return true;
+      if (valid) return true;
     }
     impl_->ReportProgress(impl_->unreported);
     const auto left = deadline - std::chrono::steady_clock::now();

@@ -8,22 +8,12 @@
 #include <string>
 
 #include "common/rl/sequence.h"
+#include "common/rl/sequence_check.h"
 #include "common/transport/dds_participant.h"
 #include "common/transport/rejections.h"
 #include "lsnav/proto/config.pb.h"
 
 namespace lsnav::common {
-
-// The shapes a valid sequence must have on this experiment.
-struct SequenceShape {
-  int length = 0;
-  int observation_size = 0;
-  int hidden_size = 0;  // 0 for an MLP
-  uint64_t layout_hash = 0;
-};
-
-// The shape this experiment's actors send and its learner expects.
-SequenceShape SequenceShapeOf(const proto::ExperimentConfig& config);
 
 // Actor -> learner, on "lsnav_sequences": RELIABLE + KEEP_ALL, so nothing is lost.
 // Flow control is by credit: the learner reports on "lsnav_ingest_progress" how many
@@ -59,8 +49,8 @@ class SequencePublisher {
 // The learner's end. Its ingest thread takes sequences from the reader's history; while
 // it does not (the replay's rate limiter says wait) the bounded history fills and the
 // actors' writes block: backpressure end to end. Invalid samples are dropped and counted
-// by reason: experiment_id, schema_version, layout_hash, shape, non_finite,
-// duplicate_or_out_of_order (per actor session).
+// by reason: experiment_id, schema_version, layout_hash, those of SequenceRejection
+// (shape, non_finite, action, reward, ...), duplicate_or_out_of_order (per actor session).
 class SequenceSubscriber {
  public:
   static std::unique_ptr<SequenceSubscriber> Create(DdsParticipant* participant, const SequenceShape& shape,

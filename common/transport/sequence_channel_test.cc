@@ -20,7 +20,20 @@ const std::string kExperiment = "seq" + std::to_string(getpid());
 
 proto::TransportOptions ShmOnly() { return ShmOnlyTransport(10); }
 
-const SequenceShape kShape{20, 74, 128, 99};
+SequenceShape TestShape() {
+  SequenceShape shape;
+  shape.length = 20;
+  shape.observation_size = 74;
+  shape.hidden_size = 128;
+  shape.layout_hash = 99;
+  shape.num_actions = 5;
+  shape.max_abs_reward = 1000;
+  shape.max_abs_cell = 1500;
+  shape.max_priority = 1e6;
+  return shape;
+}
+
+const SequenceShape kShape = TestShape();
 
 Sequence Valid(float tag) {
   Sequence s;
