@@ -13,6 +13,9 @@ add_library(lsnav_common STATIC
   rl/sequence_builder.cc
   rl/sequence_check.cc
   nn/network_layout.cc
+  peers/credit_ledger.cc
+  peers/session_tracker.cc
+  peers/weights_follower.cc
   plot/line_chart.cc)
 target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lsnav_common PRIVATE LSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -36,4 +39,5 @@ lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/text_proto_file_test.cc
           math/statistics_test.cc rl/sequence_builder_test.cc rl/sequence_check_test.cc
+          peers/credit_ledger_test.cc peers/session_tracker_test.cc peers/weights_follower_test.cc
   LIBS lsnav_common)

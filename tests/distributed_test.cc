@@ -264,7 +264,7 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
   common::Sequence nan = valid();
   nan.rewards[3] = std::nanf("");
   ASSERT_TRUE(careless->Publish(nan));
-  ASSERT_TRUE(twin->Publish(valid()));  // actor 9's number 1 again, from the same session
+  ASSERT_TRUE(twin->Publish(valid()));  // actor 9's session from another writer: cannot speak for it
 
   ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().sequences_rejected_size() == 5; }, 10))
       << Log("learner.log");
@@ -273,7 +273,7 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
   EXPECT_EQ(rejected.at("layout_hash"), 1);
   EXPECT_EQ(rejected.at("shape"), 1);
   EXPECT_EQ(rejected.at("non_finite"), 1);
-  EXPECT_EQ(rejected.at("duplicate_or_out_of_order"), 1);
+  EXPECT_EQ(rejected.at("session_writer"), 1);
   EXPECT_EQ(LearnerStatus().sequences_received().at("9"), 1);
   // Training went on, and the real actor is still served.
   const int64_t actor_received = LearnerStatus().sequences_received().at("0");

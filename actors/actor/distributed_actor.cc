@@ -94,6 +94,10 @@ struct DistributedActor::Impl {
     status.set_learner_present(sequences->LearnerPresent());
     status.clear_weights_rejected();
     for (const auto& [reason, count] : weights->rejections().counts()) (*status.mutable_weights_rejected())[reason] = count;
+    status.clear_progress_rejected();
+    for (const auto& [reason, count] : sequences->rejections().counts()) {
+      (*status.mutable_progress_rejected())[reason] = count;
+    }
     last_status = Clock::now();
     if (status_path.empty()) return;
     std::string error;

@@ -6,6 +6,7 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -54,6 +55,15 @@ eprosima::fastdds::dds::DataReader* CreateReader(DdsParticipant::Entities& e, co
   return e.subscriber->create_datareader(topic, qos, listener);
 }
 
+// A stable 64-bit id of the DDS writer a sample came from (its GUID, hashed): what ties a
+// session id, which any peer can copy, to the one writer that first used it.
+inline uint64_t WriterId(const eprosima::fastdds::dds::InstanceHandle_t& publication) {
+  uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (int i = 0; i < 16; ++i) hash = (hash ^ publication.value[i]) * 1099511628211ull;
+  return hash;
+}
+inline uint64_t WriterId(const eprosima::fastdds::dds::SampleInfo& info) { return WriterId(info.publication_handle); }
+
 // RELIABLE + KEEP_ALL bounded to `max_samples`: a full history makes write() block (and
 // the reader stop acknowledging) rather than drop anything, so a slow consumer slows the
 // producer. Fast DDS's unbounded default would grow without limit instead.
@@ -64,6 +74,18 @@ void ReliableKeepAll(Qos* qos, int max_samples) {
   qos->resource_limits().max_samples = max_samples;
   qos->resource_limits().max_instances = 1;
   qos->resource_limits().max_samples_per_instance = max_samples;
+}
+
+// RELIABLE + KEEP_LAST(depth): the oldest sample is replaced once `depth` are unacknowledged,
+// so no reader can hold the writer back.
+template <typename Qos>
+void ReliableKeepLast(Qos* qos, int depth) {
+  qos->reliability().kind = eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
+  qos->history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+  qos->history().depth = depth;
+  qos->resource_limits().max_samples = depth;
+  qos->resource_limits().max_instances = 1;
+  qos->resource_limits().max_samples_per_instance = depth;
 }
 
 }  // namespace lsnav::common

@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/nn/network_layout.h"
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/peers/credit_ledger.h"
+#include "common/peers/session_tracker.h"
 #include "common/transport/dds_entities.h"
 #include "common/transport/weights_channel.h"
 #include "lsnav/dds/ingest_progressPubSubTypes.h"
@@ -26,6 +30,14 @@ constexpr int kReaderCapacity = 1 << 16;
 constexpr auto kProgressMinPeriod = std::chrono::milliseconds(20);
 constexpr auto kProgressHeartbeat = std::chrono::milliseconds(250);
 constexpr auto kLearnerSilence = std::chrono::seconds(2);
+// Sessions the learner remembers (numbers, counts), and how long one silent session
+// stays in the progress report: an actor paused longer gets its credit again once it
+// sends (it still holds the last report's).
+constexpr size_t kMaxSessions = 4096;
+constexpr auto kReportedSilence = std::chrono::seconds(60);
+// A session's numbers rise by one per sequence; a gap is only the samples rejected in
+// between, so a bigger jump is not an honest actor's.
+constexpr uint64_t kMaxSequenceJump = 1 << 16;
 
 using SequenceType = lsnav::dds::SequenceSamplePubSubType;
 using ProgressType = lsnav::dds::IngestProgressPubSubType;
@@ -46,21 +58,27 @@ struct SequencePublisher::Impl : public dds::DataReaderListener {
     lsnav::dds::IngestProgress p;
     dds::SampleInfo info;
     while (reader->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || p.experiment_id() != experiment_id || p.schema_version() != kSchemaVersion ||
-          p.actor_sessions().size() != p.taken().size()) {
+      if (!info.valid_data) continue;
+      if (p.experiment_id() != experiment_id || p.schema_version() != kSchemaVersion) continue;  // another run
+      if (p.actor_sessions().size() != p.taken().size()) {
+        rejections.Reject("shape", "learner session " + std::to_string(p.learner_session()));
         continue;
       }
-      std::lock_guard<std::mutex> lock(mutex);
-      heard = Clock::now();
-      ever_heard = true;
-      if (p.learner_session() != learner_session) {
-        // A new learner has taken nothing of ours yet; what the old one held is gone.
-        learner_session = p.learner_session();
-        taken_base = sent_at_switch;
-        taken = 0;
-      }
+      uint64_t taken = 0;
       for (size_t i = 0; i < p.actor_sessions().size(); ++i) {
         if (p.actor_sessions()[i] == session) taken = std::max(taken, p.taken()[i]);
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      const uint64_t before = ledger.learner_session();
+      switch (ledger.OnProgress(p.learner_session(), WriterId(info), taken, Clock::now())) {
+        case CreditLedger::Report::kAccepted: break;
+        case CreditLedger::Report::kSwitched:
+          spdlog::info("sequences: following learner session {:016x}{}", p.learner_session(),
+                       before == 0 ? "" : fmt::format(" (was {:016x}, silent)", before));
+          break;
+        case CreditLedger::Report::kOtherLearner:
+          rejections.Reject("other_learner", "learner session " + std::to_string(p.learner_session()));
+          break;
       }
     }
   }
@@ -71,14 +89,11 @@ struct SequencePublisher::Impl : public dds::DataReaderListener {
   SequenceShape shape;
   uint32_t actor_id = 0;
   uint64_t session = 0;
-  int max_in_flight = 0;
+  Rejections rejections{"ingest_progress"};
   mutable std::mutex mutex;
-  bool ever_heard = false;
-  Clock::time_point heard;
-  uint64_t learner_session = 0;
-  uint64_t taken = 0;           // by the current learner
-  uint64_t taken_base = 0;      // sent before the current learner appeared
-  uint64_t sent_at_switch = 0;  // kept current by Publish, read on a learner switch
+  CreditLedger ledger;
+
+  explicit Impl(int max_in_flight) : ledger(max_in_flight, kLearnerSilence) {}
 };
 
 SequencePublisher::SequencePublisher(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -91,15 +106,18 @@ std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* par
                                                              uint32_t actor_id, int max_in_flight,
                                                              std::string* error) {
   auto& e = participant->entities();
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<Impl>(max_in_flight);
   impl->experiment_id = participant->experiment_id();
   impl->shape = shape;
   impl->actor_id = actor_id;
   impl->session = participant->session();
-  impl->max_in_flight = max_in_flight;
-  // Credit bounds what is unacknowledged to max_in_flight, so this never blocks.
-  impl->writer = CreateWriter<SequenceType>(
-      e, kTopic, [max_in_flight](dds::DataWriterQos* qos) { ReliableKeepAll(qos, std::max(max_in_flight, 1)); });
+  // Credit bounds what the learner has not acknowledged to max_in_flight, so a history
+  // twice that never drops anything the learner still needs. KEEP_LAST, not KEEP_ALL: a
+  // matched reader that never acknowledges (a stalled or hostile peer) would otherwise
+  // fill the history and block every write (measured: 12 s frozen).
+  impl->writer = CreateWriter<SequenceType>(e, kTopic, [max_in_flight](dds::DataWriterQos* qos) {
+    ReliableKeepLast(qos, 2 * std::max(max_in_flight, 1));
+  });
   impl->progress = CreateReader<ProgressType>(e, kProgressTopic, NewestProgress<dds::DataReaderQos>, impl.get());
   if (impl->writer == nullptr || impl->progress == nullptr) {
     *error = "transport: cannot create the sequence writer";
@@ -114,20 +132,21 @@ bool SequencePublisher::HasCredit() const {
   // come back (measured: a stalled actor in 3 runs of 8).
   if (matched() == 0) return false;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (!impl_->ever_heard) return false;
-  return sent() < impl_->taken_base + impl_->taken + static_cast<uint64_t>(impl_->max_in_flight);
+  return impl_->ledger.HasCredit();
 }
 
 uint64_t SequencePublisher::taken() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->taken_base + impl_->taken;
+  return impl_->ledger.settled();
 }
 
 bool SequencePublisher::LearnerPresent() const {
   if (matched() == 0) return false;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->ever_heard && Clock::now() - impl_->heard < kLearnerSilence;
+  return impl_->ledger.LearnerPresent(Clock::now());
 }
+
+const Rejections& SequencePublisher::rejections() const { return impl_->rejections; }
 
 bool SequencePublisher::Publish(const Sequence& s) {
   lsnav::dds::SequenceSample sample;
@@ -151,7 +170,7 @@ bool SequencePublisher::Publish(const Sequence& s) {
   if (!impl_->writer->write(&sample)) return false;
   ++next_number_;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->sent_at_switch = sent();
+  impl_->ledger.OnSent();
   return true;
 }
 
@@ -169,7 +188,7 @@ int SequencePublisher::matched() const {
 
 struct SequenceSubscriber::Impl {
   // Converts `s` into `out` if it may be trusted; false (and counted) if not.
-  bool Accept(lsnav::dds::SequenceSample& s, Sequence* out) {
+  bool Accept(lsnav::dds::SequenceSample& s, uint64_t writer, Sequence* out) {
     auto reject = [&](const char* reason) {
       // Named only on rejection: this runs for every sample.
       rejections.Reject(reason, "actor " + std::to_string(s.actor_id()) + " #" + std::to_string(s.sequence_number()));
@@ -181,9 +200,9 @@ struct SequenceSubscriber::Impl {
     Convert(s, out);
     if (const char* reason = SequenceRejection(*out, shape)) return reject(reason);
     std::lock_guard<std::mutex> lock(mutex);
-    uint64_t& last = last_number[{s.actor_id(), s.session()}];
-    if (s.sequence_number() <= last) return reject("duplicate_or_out_of_order");
-    last = s.sequence_number();
+    if (const char* reason = sessions.Check(s.actor_id(), s.session(), writer, s.sequence_number())) {
+      return reject(reason);
+    }
     ++received[s.actor_id()];
     return true;
   }
@@ -214,8 +233,9 @@ struct SequenceSubscriber::Impl {
     p.schema_version(kSchemaVersion);
     p.learner_session(learner_session);
     for (const auto& [session, count] : taken) {
+      if (now - count.heard > kReportedSilence) continue;
       p.actor_sessions().push_back(session);
-      p.taken().push_back(count);
+      p.taken().push_back(count.taken);
     }
     progress->write(&p);
     reported = now;
@@ -229,9 +249,26 @@ struct SequenceSubscriber::Impl {
   SequenceShape shape;
   Rejections rejections{"sequences"};
   mutable std::mutex mutex;
-  std::map<std::pair<uint32_t, uint64_t>, uint64_t> last_number;  // (actor, session) -> number
+  SessionTracker sessions{kMaxSequenceJump, kMaxSessions};
   std::map<uint32_t, int64_t> received;
-  std::map<uint64_t, uint64_t> taken;  // actor session -> samples taken, valid or not
+  struct Taken {
+    uint64_t taken = 0;  // samples of the session taken, valid or not
+    Clock::time_point heard;
+  };
+  std::map<uint64_t, Taken> taken;  // by actor session
+
+  // Counts a sample of `session` taken; the least recently heard session is forgotten
+  // past kMaxSessions, so invented sessions cannot grow the map (or the report).
+  void CountTaken(uint64_t session) {
+    if (taken.size() >= kMaxSessions && taken.count(session) == 0) {
+      taken.erase(std::min_element(taken.begin(), taken.end(), [](const auto& a, const auto& b) {
+        return a.second.heard < b.second.heard;
+      }));
+    }
+    Taken& t = taken[session];
+    ++t.taken;
+    t.heard = Clock::now();
+  }
   Clock::time_point reported;
   bool unreported = false;
 };
@@ -262,9 +299,9 @@ bool SequenceSubscriber::Take(std::chrono::milliseconds timeout, Sequence* seque
   while (true) {
     while (impl_->reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      ++impl_->taken[s.session()];  // rejected samples free their credit too
+      impl_->CountTaken(s.session());  // rejected samples free their credit too
       impl_->unreported = true;
-      const bool valid = impl_->Accept(s, sequence);
+      const bool valid = impl_->Accept(s, WriterId(info), sequence);
       impl_->ReportProgress(true);
       if (valid) return true;
     }

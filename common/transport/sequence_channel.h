@@ -35,8 +35,10 @@ class SequencePublisher {
   uint64_t sent() const { return next_number_ - 1; }
   // Sequences the learner says it has taken from this session.
   uint64_t taken() const;
-  // A learner is matched and has reported within the last two seconds.
+  // A learner is matched and the followed one has reported within the last two seconds.
   bool LearnerPresent() const;
+  // Progress reports refused: other_learner (a second live learner session), shape.
+  const Rejections& rejections() const;
   int matched() const;
 
  private:

@@ -164,11 +164,11 @@ TEST(SequenceChannel, MalformedSequencesAreCountedByReason) {
   EXPECT_EQ(counts.at("layout_hash"), 1);
   EXPECT_EQ(counts.at("shape"), 1);
   EXPECT_EQ(counts.at("non_finite"), 2);
-  // A second writer of the same session numbering from 1 again is a duplicate...
+  // A second writer of the same session numbering from 1 again cannot speak for it...
   auto duplicate = SequencePublisher::Create(actor.get(), kShape, 2, 64, &error);
   ASSERT_TRUE(WaitFor([&] { return duplicate->HasCredit(); }));
   ASSERT_TRUE(duplicate->Publish(Valid(3)));
-  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().counts().count("duplicate_or_out_of_order") == 1; }));
+  ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().counts().count("session_writer") == 1; }));
   EXPECT_EQ(drain.count(), 1u);
   // ...but a restarted actor process is a new session, and its sequence 1 is accepted.
   auto restarted_process = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);

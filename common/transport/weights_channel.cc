@@ -8,7 +8,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <fmt/format.h>
+
 #include "common/math/wall_clock.h"
+#include "common/peers/weights_follower.h"
 #include "common/transport/dds_entities.h"
 #include "lsnav/dds/weightsPubSubTypes.h"
 
@@ -77,6 +80,12 @@ int WeightsPublisher::matched() const {
 struct WeightsSubscriber::Impl : public dds::DataReaderListener {
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
     spdlog::debug("weights: {} learner(s) matched", status.current_count);
+    if (status.current_count_change < 0) {
+      // A learner that shut down (or whose lease DDS saw expire) is gone for good, so the
+      // one resumed after it need not wait out the follower's own lease.
+      std::lock_guard<std::mutex> lock(mutex);
+      follower.Forget(WriterId(status.last_publication_handle));
+    }
   }
 
   void on_data_available(dds::DataReader* reader) override {
@@ -92,20 +101,32 @@ struct WeightsSubscriber::Impl : public dds::DataReaderListener {
         rejections.Reject("layout_hash", std::to_string(sample.layout_hash()));
       } else if (static_cast<int64_t>(sample.values().size()) != num_floats) {
         rejections.Reject("shape", std::to_string(sample.values().size()) + " floats");
-      } else if (!std::all_of(sample.values().begin(), sample.values().end(),
-                              [](float v) { return std::isfinite(v); })) {
-        rejections.Reject("non_finite", "version " + std::to_string(sample.version()));
       } else {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!have || sample.session() != session || sample.version() > newest.version) {
-          session = sample.session();
-          newest.version = sample.version();
-          newest.publish_time_ns = sample.publish_time_ns();
-          newest.values = std::move(sample.values());
-          have = fresh = true;
-        }
+        Offer(sample, WriterId(info));
       }
     }
+  }
+
+  // Keeps the sample as the newest if the follower takes it.
+  void Offer(lsnav::dds::Weights& sample, uint64_t writer) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const uint64_t before = follower.session();
+    const WeightsFollower::Verdict verdict =
+        follower.Offer(sample.session(), writer, sample.version(), sample.values(), std::chrono::steady_clock::now());
+    if (verdict == WeightsFollower::Verdict::kStale) return;  // an older copy, not a fault
+    if (verdict != WeightsFollower::Verdict::kApply && verdict != WeightsFollower::Verdict::kSwitch) {
+      rejections.Reject(WeightsFollower::Name(verdict),
+                        "session " + std::to_string(sample.session()) + " version " + std::to_string(sample.version()));
+      return;
+    }
+    if (verdict == WeightsFollower::Verdict::kSwitch) {
+      spdlog::info("weights: following learner session {:016x} from version {}{}", sample.session(), sample.version(),
+                   before == 0 ? "" : fmt::format(" (was {:016x}, silent)", before));
+    }
+    newest.version = sample.version();
+    newest.publish_time_ns = sample.publish_time_ns();
+    newest.values = std::move(sample.values());
+    fresh = true;
   }
 
   dds::DataReader* reader = nullptr;
@@ -114,9 +135,8 @@ struct WeightsSubscriber::Impl : public dds::DataReaderListener {
   int64_t num_floats = 0;
   Rejections rejections{"weights"};
   std::mutex mutex;
-  bool have = false;   // a sample was ever accepted
+  WeightsFollower follower{WeightsFollower::Options{}};
   bool fresh = false;  // `newest` has not been taken yet
-  uint64_t session = 0;
   ReceivedWeights newest;
 };
 

@@ -38,10 +38,12 @@ struct ReceivedWeights {
   std::vector<float> values;
 };
 
-// The actor's end: keeps the newest valid weights. Newest means a higher version from the
-// same learner session, or anything from a new session (a learner resumed from an older
-// checkpoint counts from there). A sample from another experiment, with another schema
-// or layout, the wrong size or a non-finite value is rejected and counted.
+// The actor's end: keeps the newest weights its WeightsFollower takes (one learner
+// session and writer, versions moving forward plausibly, a switch only once the followed
+// learner has been silent; common/peers/weights_follower.h). A sample from another
+// experiment, with another schema or layout, the wrong size, non-finite or degenerate
+// values, from a second live learner or with an implausible version jump is rejected and
+// counted by reason; a learner switch is logged.
 class WeightsSubscriber {
  public:
   static std::unique_ptr<WeightsSubscriber> Create(DdsParticipant* participant, uint64_t layout_hash,

@@ -27,7 +27,8 @@ TEST(WeightsChannel, LateJoinerGetsTheNewestWeightsAtOnce) {
   ASSERT_NE(learner, nullptr) << error;
   auto publisher = WeightsPublisher::Create(learner.get(), kHash, &error);
   ASSERT_NE(publisher, nullptr) << error;
-  const std::vector<float> v1(129541, 0.5f), v2(129541, 0.25f);
+  std::vector<float> v1(129541), v2(129541);
+  for (size_t i = 0; i < v1.size(); ++i) v1[i] = 0.5f + 1e-6f * i, v2[i] = 0.25f - 1e-6f * i;
   ASSERT_TRUE(publisher->Publish(1, v1));
   ASSERT_TRUE(publisher->Publish(2, v2));
 
@@ -55,18 +56,18 @@ TEST(WeightsChannel, AResumedLearnerIsFollowedEvenFromALowerVersion) {
   {
     auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
     auto publisher = WeightsPublisher::Create(learner.get(), kHash, &error);
-    ASSERT_TRUE(publisher->Publish(500, {1, 1}));
+    ASSERT_TRUE(publisher->Publish(500, {1, 2}));
     ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
-    ASSERT_TRUE(publisher->Publish(400, {9, 9}));  // same session, older: ignored
+    ASSERT_TRUE(publisher->Publish(400, {9, 8}));  // same session, older: ignored
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     EXPECT_FALSE(subscriber->TakeNewer(&weights));
   }
   auto resumed = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
   auto publisher = WeightsPublisher::Create(resumed.get(), kHash, &error);
-  ASSERT_TRUE(publisher->Publish(300, {2, 2}));  // from a checkpoint taken at update 300
+  ASSERT_TRUE(publisher->Publish(300, {2, 3}));  // from a checkpoint taken at update 300
   ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
   EXPECT_EQ(weights.version, 300u);
-  EXPECT_EQ(weights.values, std::vector<float>({2, 2}));
+  EXPECT_EQ(weights.values, std::vector<float>({2, 3}));
 }
 
 TEST(WeightsChannel, BadSamplesAreCountedAndDropped) {

@@ -1,0 +1,45 @@
+#include "common/peers/session_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace lsnav::common {
+namespace {
+
+constexpr uint64_t kMax = std::numeric_limits<uint64_t>::max();
+
+TEST(SessionTracker, NumbersRiseWithinTheJumpAndTheFirstMayStartAnywhere) {
+  SessionTracker tracker(100, 16);
+  EXPECT_EQ(tracker.Check(0, 5, 50, 48000), nullptr);  // a resumed learner meets an actor mid-count
+  EXPECT_EQ(tracker.Check(0, 5, 50, 48001), nullptr);
+  EXPECT_STREQ(tracker.Check(0, 5, 50, 48001), "duplicate_or_out_of_order");
+  EXPECT_STREQ(tracker.Check(0, 5, 50, 47000), "duplicate_or_out_of_order");
+  EXPECT_EQ(tracker.Check(0, 5, 50, 48101), nullptr);  // rejected samples leave gaps
+  EXPECT_STREQ(tracker.Check(0, 5, 50, 48202), "sequence_jump");
+}
+
+TEST(SessionTracker, AnOverheardSessionFromAnotherWriterCannotShutItOut) {
+  SessionTracker tracker(100, 16);
+  ASSERT_EQ(tracker.Check(1, 9, 11, 1), nullptr);
+  // The hijack: the real session's id, the highest number, from another writer.
+  for (int i = 0; i < 3; ++i) EXPECT_STREQ(tracker.Check(1, 9, 66, kMax), "session_writer");
+  // A jump from the real writer is refused without moving its count either.
+  EXPECT_STREQ(tracker.Check(1, 9, 11, kMax), "sequence_jump");
+  for (uint64_t n = 2; n < 50; ++n) ASSERT_EQ(tracker.Check(1, 9, 11, n), nullptr) << n;
+}
+
+TEST(SessionTracker, InventedSessionsAreBoundedOldestFirst) {
+  SessionTracker tracker(100, 4);
+  ASSERT_EQ(tracker.Check(0, 1, 1, 1), nullptr);
+  for (uint64_t s = 100; s < 200; ++s) {
+    ASSERT_EQ(tracker.Check(0, 1, 1, s - 98), nullptr);  // the real session keeps being heard
+    ASSERT_EQ(tracker.Check(7, s, 2, kMax), nullptr);
+  }
+  EXPECT_EQ(tracker.sessions(), 4u);
+  EXPECT_EQ(tracker.Check(0, 1, 1, 102), nullptr);  // still remembered: recently heard
+  EXPECT_STREQ(tracker.Check(0, 1, 1, 102), "duplicate_or_out_of_order");
+}
+
+}  // namespace
+}  // namespace lsnav::common
