@@ -11,9 +11,11 @@ add_library(lsnav_common STATIC
   math/statistics.cc
   nn/eigen_q_network.cc
   rl/sequence_builder.cc
+  rl/episode_check.cc
   rl/sequence_check.cc
   nn/network_layout.cc
   peers/credit_ledger.cc
+  peers/pending_episodes.cc
   peers/session_tracker.cc
   peers/weights_follower.cc
   plot/line_chart.cc)
@@ -38,6 +40,6 @@ lsnav_add_test(transport_test
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/text_proto_file_test.cc
-          math/statistics_test.cc rl/sequence_builder_test.cc rl/sequence_check_test.cc
-          peers/credit_ledger_test.cc peers/session_tracker_test.cc peers/weights_follower_test.cc
+          math/statistics_test.cc rl/sequence_builder_test.cc rl/episode_check_test.cc rl/sequence_check_test.cc
+          peers/credit_ledger_test.cc peers/pending_episodes_test.cc peers/session_tracker_test.cc peers/weights_follower_test.cc
   LIBS lsnav_common)

@@ -19,6 +19,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kTake = std::chrono::milliseconds(100);
+constexpr size_t kMaxPendingEpisodes = 4096;
+constexpr auto kMaxEpisodeWait = std::chrono::seconds(60);
 
 template <typename Key, typename Map>
 void CopyCounts(const std::map<Key, int64_t>& from, Map* to) {
@@ -35,6 +37,10 @@ void CopyCounts(const std::map<Key, int64_t>& from, Map* to) {
 
 struct DistributedLearner::Impl {
   proto::ExperimentConfig config;
+  // Episode records count only once their session has sent a sequence that was taken.
+  // Declared before `stats`, whose listener adds to them, so that they outlive it.
+  common::PendingEpisodes pending{kMaxPendingEpisodes, kMaxEpisodeWait};
+  std::atomic<int64_t> unattributed{0};
   std::unique_ptr<common::DdsParticipant> participant;
   std::unique_ptr<common::WeightsPublisher> weights;
   std::unique_ptr<common::SequenceSubscriber> sequences;
@@ -44,6 +50,18 @@ struct DistributedLearner::Impl {
   std::atomic<bool> ingest_done{false};
   std::atomic<double> weights_published_at{0};
   std::atomic<proto::LearnerStatus::State> state{proto::LearnerStatus::TRAINING};
+
+  void ReleaseEpisodes() {
+    unattributed += pending.Release(
+        [this](const common::EpisodeOrigin& o) { return sequences->Vouches(o.actor_id, o.session, o.participant); },
+        [this](const common::EpisodeOrigin&, const proto::EpisodeRecord& r) { run->AddEpisode(r); }, Clock::now());
+  }
+
+  std::map<std::string, int64_t> StatsRejections() const {
+    std::map<std::string, int64_t> counts = stats->rejections().counts();
+    if (unattributed > 0) counts["unattributed"] = unattributed;
+    return counts;
+  }
   Clock::time_point start = Clock::now();
 
   void Ingest() {
@@ -69,6 +87,7 @@ struct DistributedLearner::Impl {
     status.set_episodes(run->episodes());
     CopyCounts(sequences->received(), status.mutable_sequences_received());
     CopyCounts(sequences->rejections().counts(), status.mutable_sequences_rejected());
+    CopyCounts(StatsRejections(), status.mutable_episode_stats_rejected());
     status.set_wall_seconds(run->seconds());
     status.set_success_rate_last_100(run->success_rate());
     status.set_weights_published_at(weights_published_at);
@@ -108,8 +127,11 @@ std::unique_ptr<DistributedLearner> DistributedLearner::Create(const proto::Expe
   impl->sequences = common::SequenceSubscriber::Create(impl->participant.get(), common::SequenceShapeOf(config), error);
   if (impl->sequences == nullptr) return nullptr;
   impl->stats = common::EpisodeStatsSubscriber::Create(
-      impl->participant.get(),
-      [self](uint32_t, uint64_t, const proto::EpisodeRecord& record) { self->run->AddEpisode(record); }, error);
+      impl->participant.get(), common::EpisodeLimitsOf(config),
+      [self](const common::EpisodeOrigin& origin, const proto::EpisodeRecord& record) {
+        if (!self->pending.Add(origin, record, Clock::now())) ++self->unattributed;
+      },
+      error);
   if (impl->stats == nullptr) return nullptr;
   if (resume) spdlog::info("resumed {} at update {}", out_dir, impl->run->updates());
   return std::unique_ptr<DistributedLearner>(new DistributedLearner(std::move(impl)));
@@ -126,6 +148,7 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
     auto next_status = Clock::now();
     while (!stop) {
       if (signals > 0 && l.state == proto::LearnerStatus::TRAINING) stop = true;
+      l.ReleaseEpisodes();
       if (Clock::now() >= next_status) {
         l.WriteStatus();
         next_status += std::chrono::seconds(1);
@@ -155,12 +178,13 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   l.ingest_done = true;
   l.ingest.join();
+  l.ReleaseEpisodes();
   l.state = proto::LearnerStatus::DONE;
   l.WriteStatus();
   if (!l.run->Finish(summary, error)) return false;
   CopyCounts(l.sequences->received(), summary->mutable_sequences_received());
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
-  CopyCounts(l.stats->rejections().counts(), summary->mutable_episode_stats_rejected());
+  CopyCounts(l.StatsRejections(), summary->mutable_episode_stats_rejected());
   // Rates over the training time, not the drain that followed it.
   summary->set_sequences_per_s(l.Received() / train_seconds);
   summary->set_updates_per_s((summary->updates() - summary->resumed_from_update()) / train_seconds);

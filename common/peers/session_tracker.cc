@@ -2,7 +2,8 @@
 
 namespace lsnav::common {
 
-const char* SessionTracker::Check(uint32_t actor_id, uint64_t session, uint64_t writer, uint64_t number) {
+const char* SessionTracker::Check(uint32_t actor_id, uint64_t session, uint64_t writer, uint64_t participant,
+                                  uint64_t number) {
   const Key key{actor_id, session};
   auto it = sessions_.find(key);
   if (it == sessions_.end()) {
@@ -11,7 +12,7 @@ const char* SessionTracker::Check(uint32_t actor_id, uint64_t session, uint64_t 
       by_age_.pop_back();
     }
     by_age_.push_front(key);
-    sessions_[key] = Entry{writer, number, by_age_.begin()};
+    sessions_[key] = Entry{writer, participant, number, by_age_.begin()};
     return nullptr;
   }
   Entry& e = it->second;
@@ -21,6 +22,11 @@ const char* SessionTracker::Check(uint32_t actor_id, uint64_t session, uint64_t 
   e.last = number;
   by_age_.splice(by_age_.begin(), by_age_, e.age);
   return nullptr;
+}
+
+bool SessionTracker::Vouches(uint32_t actor_id, uint64_t session, uint64_t participant) const {
+  const auto it = sessions_.find({actor_id, session});
+  return it != sessions_.end() && it->second.participant == participant;
 }
 
 }  // namespace lsnav::common

@@ -20,14 +20,19 @@ class SessionTracker {
   SessionTracker(uint64_t max_jump, size_t max_sessions) : max_jump_(max_jump), max_sessions_(max_sessions) {}
 
   // nullptr if the sample may be taken (and then it is recorded), else the reason:
-  // "session_writer", "duplicate_or_out_of_order", "sequence_jump".
-  const char* Check(uint32_t actor_id, uint64_t session, uint64_t writer, uint64_t number);
+  // "session_writer", "duplicate_or_out_of_order", "sequence_jump". `participant` is the
+  // writer's DDS participant, remembered for Vouches.
+  const char* Check(uint32_t actor_id, uint64_t session, uint64_t writer, uint64_t participant, uint64_t number);
+  // Whether this session has sent a sequence that was taken, from `participant`: what
+  // makes its other topics (episode records) believable.
+  bool Vouches(uint32_t actor_id, uint64_t session, uint64_t participant) const;
   size_t sessions() const { return sessions_.size(); }
 
  private:
   using Key = std::pair<uint32_t, uint64_t>;
   struct Entry {
     uint64_t writer = 0;
+    uint64_t participant = 0;
     uint64_t last = 0;
     std::list<Key>::iterator age;
   };

@@ -64,6 +64,14 @@ inline uint64_t WriterId(const eprosima::fastdds::dds::InstanceHandle_t& publica
 }
 inline uint64_t WriterId(const eprosima::fastdds::dds::SampleInfo& info) { return WriterId(info.publication_handle); }
 
+// The same for the writer's participant (the GUID's 12-byte prefix): one process's
+// writers of different topics share it.
+inline uint64_t ParticipantId(const eprosima::fastdds::dds::SampleInfo& info) {
+  uint64_t hash = 1469598103934665603ull;
+  for (int i = 0; i < 12; ++i) hash = (hash ^ info.publication_handle.value[i]) * 1099511628211ull;
+  return hash;
+}
+
 // RELIABLE + KEEP_ALL bounded to `max_samples`: a full history makes write() block (and
 // the reader stop acknowledging) rather than drop anything, so a slow consumer slows the
 // producer. Fast DDS's unbounded default would grow without limit instead.

@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "common/transport/dds_entities.h"
@@ -85,41 +87,39 @@ struct EpisodeStatsSubscriber::Impl : public dds::DataReaderListener {
     lsnav::dds::EpisodeStats s;
     dds::SampleInfo info;
     while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) Accept(s);
+      if (info.valid_data) Accept(s, ParticipantId(info));
     }
   }
 
-  void Accept(const lsnav::dds::EpisodeStats& s) {
+  void Accept(const lsnav::dds::EpisodeStats& s, uint64_t participant) {
     const std::string who = "actor " + std::to_string(s.actor_id());
     if (s.experiment_id() != experiment_id) return rejections.Reject("experiment_id", who);
     if (s.schema_version() != kSchemaVersion) return rejections.Reject("schema_version", who);
-    if (!proto::Outcome_IsValid(static_cast<int>(s.outcome())) || s.outcome() == proto::OUTCOME_UNSPECIFIED) {
-      return rejections.Reject("outcome", who + " outcome " + std::to_string(s.outcome()));
-    }
-    for (double v : {s.episode_return(), s.path_length_m(), s.shortest_path_m(), s.spl(), s.mean_log10_det(),
-                     s.final_position_error_m()}) {
-      if (!std::isfinite(v)) return rejections.Reject("non_finite", who);
+    if (s.map_name().size() > limits.max_name_chars || s.scenario().size() > limits.max_name_chars) {
+      return rejections.Reject("map", who);  // before copying it anywhere
     }
     proto::EpisodeRecord r;
     r.set_map(s.map_name());
     r.set_scenario(s.scenario());
     r.set_seed(s.seed());
-    r.set_outcome(static_cast<proto::Outcome>(s.outcome()));
-    r.set_steps(static_cast<int32_t>(s.steps()));
+    r.set_outcome(static_cast<proto::Outcome>(std::min<uint32_t>(s.outcome(), 1u << 20)));
+    r.set_steps(static_cast<int32_t>(std::min<uint32_t>(s.steps(), INT32_MAX)));
     r.set_episode_return(s.episode_return());
     r.set_path_length_m(s.path_length_m());
     r.set_shortest_path_m(s.shortest_path_m());
     r.set_spl(s.spl());
-    r.set_max_log10_det(s.max_log10_det());  // -inf is legitimate: det C can be 0
+    r.set_max_log10_det(s.max_log10_det());
     r.set_mean_log10_det(s.mean_log10_det());
-    r.set_unsafe_steps(static_cast<int32_t>(s.unsafe_steps()));
+    r.set_unsafe_steps(static_cast<int32_t>(std::min<uint32_t>(s.unsafe_steps(), INT32_MAX)));
     r.set_entered_unsafe(s.entered_unsafe());
     r.set_final_position_error_m(s.final_position_error_m());
-    sink(s.actor_id(), s.policy_version(), r);
+    if (const char* field = EpisodeRejection(r, limits)) return rejections.Reject(field, who);
+    sink(EpisodeOrigin{s.actor_id(), s.session(), participant, s.policy_version()}, r);
   }
 
   dds::DataReader* reader = nullptr;
   std::string experiment_id;
+  EpisodeLimits limits;
   Sink sink;
   Rejections rejections{"episode_stats"};
 };
@@ -131,10 +131,12 @@ EpisodeStatsSubscriber::~EpisodeStatsSubscriber() {
   if (impl_ && impl_->reader) impl_->reader->set_listener(nullptr);
 }
 
-std::unique_ptr<EpisodeStatsSubscriber> EpisodeStatsSubscriber::Create(DdsParticipant* participant, Sink sink,
+std::unique_ptr<EpisodeStatsSubscriber> EpisodeStatsSubscriber::Create(DdsParticipant* participant,
+                                                                       const EpisodeLimits& limits, Sink sink,
                                                                        std::string* error) {
   auto impl = std::make_unique<Impl>();
   impl->experiment_id = participant->experiment_id();
+  impl->limits = limits;
   impl->sink = std::move(sink);
   impl->reader = CreateReader<StatsType>(participant->entities(), kTopic, NothingLost<dds::DataReaderQos>, impl.get());
   if (impl->reader == nullptr) {

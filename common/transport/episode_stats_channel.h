@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "common/peers/pending_episodes.h"
+#include "common/rl/episode_check.h"
 #include "common/transport/dds_participant.h"
 #include "common/transport/rejections.h"
 #include "lsnav/proto/episode.pb.h"
@@ -29,13 +31,14 @@ class EpisodeStatsPublisher {
   std::unique_ptr<Impl> impl_;
 };
 
-// The learner's end: hands each valid record to `sink` on Fast DDS's listener thread (the
-// sink must be quick). Counts the rest by reason: experiment_id, schema_version, outcome,
-// non_finite.
+// The learner's end: hands each record within `limits` to `sink`, with where it came
+// from, on Fast DDS's listener thread (the sink must be quick). Counts the rest by
+// reason: experiment_id, schema_version, or the field EpisodeRejection names.
 class EpisodeStatsSubscriber {
  public:
-  using Sink = std::function<void(uint32_t actor_id, uint64_t policy_version, const proto::EpisodeRecord&)>;
-  static std::unique_ptr<EpisodeStatsSubscriber> Create(DdsParticipant* participant, Sink sink, std::string* error);
+  using Sink = std::function<void(const EpisodeOrigin&, const proto::EpisodeRecord&)>;
+  static std::unique_ptr<EpisodeStatsSubscriber> Create(DdsParticipant* participant, const EpisodeLimits& limits,
+                                                        Sink sink, std::string* error);
   ~EpisodeStatsSubscriber();
   const Rejections& rejections() const;
 

@@ -24,7 +24,7 @@ proto::EpisodeRecord Record(proto::Outcome outcome, int steps) {
   r.set_episode_return(12.5);
   r.set_path_length_m(3.25);
   r.set_shortest_path_m(3.0);
-  r.set_spl(3.0 / 3.25);
+  r.set_spl(outcome == proto::SUCCESS ? 3.0 / 3.25 : 0.0);
   r.set_max_log10_det(-15.5);
   r.set_mean_log10_det(-17.0);
   r.set_unsafe_steps(3);
@@ -41,13 +41,18 @@ TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
   ASSERT_NE(actor, nullptr) << error;
   std::mutex mutex;
   std::vector<proto::EpisodeRecord> records;
-  std::vector<std::pair<uint32_t, uint64_t>> sources;
+  std::vector<EpisodeOrigin> sources;
+  EpisodeLimits limits;
+  limits.max_steps = 1500;
+  limits.max_abs_return = 1e5;
+  limits.max_path_m = 1e3;
+  limits.max_name_chars = 64;
   auto subscriber = EpisodeStatsSubscriber::Create(
-      learner.get(),
-      [&](uint32_t actor_id, uint64_t version, const proto::EpisodeRecord& r) {
+      learner.get(), limits,
+      [&](const EpisodeOrigin& origin, const proto::EpisodeRecord& r) {
         std::lock_guard<std::mutex> lock(mutex);
         records.push_back(r);
-        sources.emplace_back(actor_id, version);
+        sources.push_back(origin);
       },
       &error);
   auto publisher = EpisodeStatsPublisher::Create(actor.get(), 3, &error);
@@ -59,19 +64,26 @@ TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
   nan.set_episode_return(std::nan(""));
   ASSERT_TRUE(publisher->Publish(nan, 50));
   ASSERT_TRUE(publisher->Publish(Record(proto::OUTCOME_UNSPECIFIED, 10), 50));
+  proto::EpisodeRecord long_name = Record(proto::SUCCESS, 10);
+  long_name.set_map(std::string(200 << 10, 'x'));
+  ASSERT_TRUE(publisher->Publish(long_name, 50));
   ASSERT_TRUE(publisher->Publish(Record(proto::COLLISION, 7), 100));
   auto count = [&] {
     std::lock_guard<std::mutex> lock(mutex);
     return records.size();
   };
-  ASSERT_TRUE(WaitFor([&] { return count() == 2 && subscriber->rejections().total() == 2; }));
+  ASSERT_TRUE(WaitFor([&] { return count() == 2 && subscriber->rejections().total() == 3; }));
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(records[0].SerializeAsString(), Record(proto::SUCCESS, 120).SerializeAsString());
   EXPECT_EQ(records[1].outcome(), proto::COLLISION);
-  EXPECT_EQ(sources[0], std::make_pair(3u, uint64_t{50}));
-  EXPECT_EQ(sources[1], std::make_pair(3u, uint64_t{100}));
-  EXPECT_EQ(subscriber->rejections().counts().at("non_finite"), 1);
+  EXPECT_EQ(sources[0].actor_id, 3u);
+  EXPECT_EQ(sources[0].policy_version, 50u);
+  EXPECT_EQ(sources[1].policy_version, 100u);
+  EXPECT_EQ(sources[0].session, actor->session());
+  EXPECT_EQ(sources[0].participant, sources[1].participant);  // one process, one participant
+  EXPECT_EQ(subscriber->rejections().counts().at("episode_return"), 1);
   EXPECT_EQ(subscriber->rejections().counts().at("outcome"), 1);
+  EXPECT_EQ(subscriber->rejections().counts().at("map"), 1);
 }
 
 }  // namespace

@@ -188,7 +188,7 @@ int SequencePublisher::matched() const {
 
 struct SequenceSubscriber::Impl {
   // Converts `s` into `out` if it may be trusted; false (and counted) if not.
-  bool Accept(lsnav::dds::SequenceSample& s, uint64_t writer, Sequence* out) {
+  bool Accept(lsnav::dds::SequenceSample& s, uint64_t writer, uint64_t participant, Sequence* out) {
     auto reject = [&](const char* reason) {
       // Named only on rejection: this runs for every sample.
       rejections.Reject(reason, "actor " + std::to_string(s.actor_id()) + " #" + std::to_string(s.sequence_number()));
@@ -200,7 +200,7 @@ struct SequenceSubscriber::Impl {
     Convert(s, out);
     if (const char* reason = SequenceRejection(*out, shape)) return reject(reason);
     std::lock_guard<std::mutex> lock(mutex);
-    if (const char* reason = sessions.Check(s.actor_id(), s.session(), writer, s.sequence_number())) {
+    if (const char* reason = sessions.Check(s.actor_id(), s.session(), writer, participant, s.sequence_number())) {
       return reject(reason);
     }
     ++received[s.actor_id()];
@@ -301,7 +301,7 @@ bool SequenceSubscriber::Take(std::chrono::milliseconds timeout, Sequence* seque
       if (!info.valid_data) continue;
       impl_->CountTaken(s.session());  // rejected samples free their credit too
       impl_->unreported = true;
-      const bool valid = impl_->Accept(s, WriterId(info), sequence);
+      const bool valid = impl_->Accept(s, WriterId(info), ParticipantId(info), sequence);
       impl_->ReportProgress(true);
       if (valid) return true;
     }
@@ -317,6 +317,11 @@ bool SequenceSubscriber::Take(std::chrono::milliseconds timeout, Sequence* seque
 void SequenceSubscriber::KeepAlive() { impl_->ReportProgress(impl_->unreported); }
 
 const Rejections& SequenceSubscriber::rejections() const { return impl_->rejections; }
+
+bool SequenceSubscriber::Vouches(uint32_t actor_id, uint64_t session, uint64_t participant) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->sessions.Vouches(actor_id, session, participant);
+}
 
 std::map<uint32_t, int64_t> SequenceSubscriber::received() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);

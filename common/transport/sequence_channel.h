@@ -67,6 +67,9 @@ class SequenceSubscriber {
   const Rejections& rejections() const;
   // Accepted sequences per actor id.
   std::map<uint32_t, int64_t> received() const;
+  // Whether this actor session has had a sequence taken from DDS participant
+  // `participant` (EpisodeOrigin::participant). Thread-safe.
+  bool Vouches(uint32_t actor_id, uint64_t session, uint64_t participant) const;
 
  private:
   struct Impl;
