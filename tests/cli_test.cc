@@ -78,6 +78,16 @@ TEST(Cli, SetOverrideIsValidated) {
   EXPECT_EQ(run.out, "env.reward.r_lost: must be < 0, got 5\n");
 }
 
+TEST(Cli, ARateLimiterThatWouldDeadlockIsRejectedInOneLineNamingTheFields) {
+  const ProcessResult run =
+      Execute(kLsnav + " config check configs/paper.textproto --set replay.samples_per_insert_tolerance=1");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(CountLines(run.out), 1) << run.out;
+  for (const char* field : {"replay.samples_per_insert_tolerance", "replay.samples_per_insert", "learner.batch_size"}) {
+    EXPECT_NE(run.out.find(field), std::string::npos) << run.out;
+  }
+}
+
 TEST(Cli, SetOverrideOfUnknownFieldIsNamed) {
   const ProcessResult run = Execute(kLsnav + " config check --set env.reward.r_los=5");
   EXPECT_NE(run.exit_code, 0);

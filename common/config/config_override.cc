@@ -1,5 +1,7 @@
 #include "common/config/config_override.h"
 
+#include "common/config/message_sanity.h"
+
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/message.h>
 
@@ -20,7 +22,7 @@ std::string Quoted(const std::string& value) {
 }  // namespace
 
 bool ApplyOverride(const std::string& assignment, Message* message, std::string* error) {
-  const std::string where = "--set " + assignment;
+  const std::string where = "--set " + ShortValue(assignment);
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) {
     *error = where + ": expected field.path=value";
@@ -51,7 +53,7 @@ bool ApplyOverride(const std::string& assignment, Message* message, std::string*
       const std::string text = name + ": " + (bare_string ? Quoted(value) : value);
       std::string parse_error;
       if (!MergeTextProto(text, "value", parent, &parse_error)) {
-        *error = where + ": bad value '" + value + "' for " + walked + " (" +
+        *error = where + ": bad value " + QuotedValue(value) + " for " + walked + " (" +
                  parse_error.substr(parse_error.find(' ') + 1) + ")";
         return false;
       }

@@ -2,10 +2,46 @@
 
 #include <fmt/format.h>
 
-#include <regex>
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+#include "common/config/message_sanity.h"
 
 namespace lsnav::common {
 namespace {
+
+// Hand-written, not std::regex: libstdc++'s regex recurses per character, and a 30,000
+// character value overflowed the stack.
+bool AllOf(const std::string& s, const char* extra) {
+  return std::all_of(s.begin(), s.end(), [extra](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr(extra, c) != nullptr;
+  });
+}
+
+bool IsDecimal(const std::string& s, size_t max_digits) {
+  return !s.empty() && s.size() <= max_digits &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool IsHostPort(const std::string& s) {
+  const size_t colon = s.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon > 253) return false;
+  const std::string host = s.substr(0, colon), port = s.substr(colon + 1);
+  return AllOf(host, ".-") && IsDecimal(port, 5) && std::stoi(port) <= 65535;
+}
+
+bool IsIpv4(const std::string& s) {
+  size_t start = 0;
+  for (int part = 0; part < 4; ++part) {
+    const size_t end = part < 3 ? s.find('.', start) : s.size();
+    if (end == std::string::npos) return false;
+    const std::string octet = s.substr(start, end - start);
+    if (!IsDecimal(octet, 3) || std::stoi(octet) > 255) return false;
+    start = end + 1;
+  }
+  return true;
+}
 
 // Collects violations under a field-path prefix ("env.reward.").
 class Rules {
@@ -186,6 +222,24 @@ void ValidateReplay(const proto::ReplayOptions& o, const Rules& r) {
   r.Closed("min_size_to_sample", o.min_size_to_sample(), 1, o.capacity_sequences());
   r.Positive("samples_per_insert", o.samples_per_insert());
   r.NonNegative("samples_per_insert_tolerance", o.samples_per_insert_tolerance());
+  // The learner replays burn-in steps only to warm up the state: an overlap shorter than
+  // burn-in leaves steps of every episode that no sequence ever trains.
+  r.Check(o.sequence_overlap() >= o.burn_in(), "sequence_overlap",
+          fmt::format("must be >= replay.burn_in ({})", o.burn_in()), o.sequence_overlap());
+}
+
+// As Reverb's SampleToInsertRatio checks at construction: a window of +-tolerance x spi
+// samples narrower than one batch plus one insert's worth can refuse both sides for good.
+void ValidateRateLimiter(const proto::ExperimentConfig& c, const Rules& r) {
+  const double spi = c.replay().samples_per_insert(), tolerance = c.replay().samples_per_insert_tolerance();
+  const int batch = c.learner().batch_size();
+  if (2 * tolerance * spi < batch + spi) {
+    r.Fail("replay.samples_per_insert_tolerance",
+           fmt::format("with replay.samples_per_insert {} and learner.batch_size {} the rate limiter deadlocks: "
+                       "2 x tolerance x samples_per_insert must be >= batch_size + samples_per_insert, got "
+                       "2 x {} x {} = {} < {}",
+                       spi, batch, tolerance, spi, 2 * tolerance * spi, batch + spi));
+  }
 }
 
 void ValidateLearner(const proto::LearnerOptions& o, const Rules& r) {
@@ -217,13 +271,11 @@ void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
   r.EnumSet("kind", o.kind());
   r.AtLeast("shm_segment_size_bytes", o.shm_segment_size_bytes(), 64 * 1024);
   r.AtLeast("socket_buffer_bytes", o.socket_buffer_bytes(), 64 * 1024);
-  static const std::regex kHostPort(R"(^[A-Za-z0-9.\-]+:[0-9]{1,5}$)");
-  if (!o.discovery_server().empty() && !std::regex_match(o.discovery_server(), kHostPort)) {
-    r.Fail("discovery_server", "must be host:port, got '" + o.discovery_server() + "'");
+  if (!o.discovery_server().empty() && !IsHostPort(o.discovery_server())) {
+    r.Fail("discovery_server", "must be host:port, got " + QuotedValue(o.discovery_server()));
   }
-  static const std::regex kIpv4(R"(^([0-9]{1,3}\.){3}[0-9]{1,3}$)");
   for (const std::string& address : o.udp_interfaces()) {
-    if (!std::regex_match(address, kIpv4)) r.Fail("udp_interfaces", "must be IPv4 addresses, got '" + address + "'");
+    if (!IsIpv4(address)) r.Fail("udp_interfaces", "must be IPv4 addresses, got " + QuotedValue(address));
   }
 }
 
@@ -232,10 +284,11 @@ void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
 std::vector<std::string> ValidateExperimentConfig(const proto::ExperimentConfig& config) {
   std::vector<std::string> errors;
   const Rules root(&errors, "");
-  static const std::regex kId(R"(^[A-Za-z0-9_\-]{1,64}$)");
-  if (!std::regex_match(config.experiment_id(), kId)) {
-    root.Fail("experiment_id",
-              "must be 1-64 letters, digits, '_' or '-', got '" + config.experiment_id() + "'");
+  // Non-finite numbers and oversized strings anywhere, before any rule reads them.
+  for (const std::string& problem : NonFiniteOrOversizedFields(config, kMaxConfigString)) errors.push_back(problem);
+  const std::string& id = config.experiment_id();
+  if (id.empty() || id.size() > 64 || !AllOf(id, "_-")) {
+    root.Fail("experiment_id", "must be 1-64 letters, digits, '_' or '-', got " + QuotedValue(id));
   }
   ValidateSimulator(config.simulator(), root.Sub("simulator"));
   ValidateRobot(config.robot(), root.Sub("robot"));
@@ -245,6 +298,7 @@ std::vector<std::string> ValidateExperimentConfig(const proto::ExperimentConfig&
   ValidateNetwork(config, root.Sub("network"));
   ValidateReplay(config.replay(), root.Sub("replay"));
   ValidateLearner(config.learner(), root.Sub("learner"));
+  ValidateRateLimiter(config, root);
   ValidateActor(config.actor(), root.Sub("actor"));
   ValidateTransport(config.transport(), root.Sub("transport"));
   return errors;

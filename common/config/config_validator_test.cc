@@ -25,6 +25,22 @@ TEST(ConfigValidator, PaperConfigIsValid) {
   EXPECT_TRUE(ValidateExperimentConfig(PaperConfig()).empty());
 }
 
+TEST(ConfigValidator, ARateLimiterWindowNarrowerThanABatchIsRejected) {
+  auto config = PaperConfig();
+  config.mutable_replay()->set_samples_per_insert_tolerance(1);  // 2 x 1 x 8 = 16 < 32 + 8
+  EXPECT_NE(OnlyError(config).find("replay.samples_per_insert_tolerance: with replay.samples_per_insert 8 and "
+                                   "learner.batch_size 32 the rate limiter deadlocks"),
+            std::string::npos);
+  config.mutable_replay()->set_samples_per_insert_tolerance(2.5);  // 40 >= 40: enough
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+}
+
+TEST(ConfigValidator, OverlapMustCoverBurnIn) {
+  auto config = PaperConfig();
+  config.mutable_replay()->set_sequence_overlap(4);  // burn_in is 5
+  EXPECT_EQ(OnlyError(config), "replay.sequence_overlap: must be >= replay.burn_in (5), got 4");
+}
+
 TEST(ConfigValidator, RejectsPositiveRLost) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_r_lost(5);

@@ -3,6 +3,7 @@
 #include "common/config/config_override.h"
 #include "common/config/config_validator.h"
 #include "common/config/data_path.h"
+#include "common/config/message_sanity.h"
 #include "common/config/text_proto_file.h"
 
 namespace lsnav::common {
@@ -15,10 +16,8 @@ bool LoadExperimentConfig(const std::string& path, const std::vector<std::string
   }
   const std::vector<std::string> problems = ValidateExperimentConfig(*config);
   if (problems.empty()) return true;
-  error->clear();
-  for (const std::string& problem : problems) {
-    *error += (error->empty() ? "" : "\n") + problem;
-  }
+  // One line, however many problems: the first few, then how many more.
+  *error = JoinProblems(problems);
   return false;
 }
 

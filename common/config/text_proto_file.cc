@@ -18,8 +18,13 @@ class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
   void AddError(int line, google::protobuf::io::ColumnNumber column,
                 const std::string& message) override {
     if (!error_.empty()) return;
-    error_ = origin_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) +
-             ": " + message;
+    // The parser quotes the offending token, which may be megabytes long.
+    constexpr size_t kMaxMessage = 200;
+    error_ = origin_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " +
+             (message.size() <= kMaxMessage ? message : message.substr(0, kMaxMessage) + "...");
+    for (char& c : error_) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
   }
 
   const std::string& error() const { return error_; }
@@ -46,6 +51,16 @@ bool ReadTextProtoFile(const std::string& path, google::protobuf::Message* messa
   std::ifstream in(path);
   if (!in) {
     *error = path + ": cannot open file";
+    return false;
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0);
+  // A config or map is kilobytes; a file this big is not one, and reading it whole would
+  // take its size in memory several times over.
+  constexpr std::streamoff kMaxFileBytes = 16 << 20;
+  if (size > kMaxFileBytes) {
+    *error = path + ": " + std::to_string(size) + " bytes, more than a config or map may be (16 MiB)";
     return false;
   }
   std::stringstream text;
