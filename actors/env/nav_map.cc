@@ -18,7 +18,14 @@ std::shared_ptr<const NavMap> NavMap::Load(const std::string& name_or_path,
                                            const proto::ExperimentConfig& config, std::string* error) {
   proto::Map map;
   if (!sim::LoadMap(name_or_path, config.robot().radius_m(), &map, error)) return nullptr;
-  return std::make_shared<const NavMap>(map, config);
+  auto loaded = std::make_shared<const NavMap>(map, config);
+  // Every random episode would otherwise fail to start, and a rollout "succeed" at once.
+  const std::string problem = loaded->sampler().Problem();
+  if (!problem.empty()) {
+    *error = sim::MapPath(name_or_path) + ": " + problem;
+    return nullptr;
+  }
+  return loaded;
 }
 
 double NavMap::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {

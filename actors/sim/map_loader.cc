@@ -2,16 +2,41 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 #include "actors/sim/map_geometry.h"
 #include "common/config/data_path.h"
+#include "common/config/message_sanity.h"
 #include "common/config/text_proto_file.h"
 
 namespace lsnav::actors::sim {
 namespace {
 
 constexpr double kMinLength = 1e-3;  // metres; shorter walls are typos, not geometry
+// What a map may cost to load. The free-space grid the pose sampler builds has a cell
+// every 5 cm and measures each cell against every wall edge (the Box2D world holds one
+// body per edge too): a side of 100 m and 2,000 edges, or their product in work, keep
+// loading under about a second and its memory in tens of MB. A 100,000-point polyline
+// grew to 2.9 GB before.
+constexpr double kMaxSide = 100;  // metres
+constexpr int kMaxEdges = 2000;
+constexpr double kGridCell = 0.05;          // metres, as PoseSampler
+constexpr double kMaxGridWork = 5e8;        // cells x edges
+constexpr int kMaxRegionsOrScenarios = 1000;
+constexpr size_t kMaxName = 256;
+
+int EdgeCount(const proto::Wall& wall) {
+  switch (wall.shape_case()) {
+    case proto::Wall::kSegment: return 1;
+    case proto::Wall::kRectangle: return 4;
+    case proto::Wall::kPolyline: {
+      const int n = wall.polyline().points_size();
+      return std::max(0, n - 1) + (wall.polyline().closed() && n > 2 ? 1 : 0);
+    }
+    default: return 0;
+  }
+}
 
 std::string Element(const char* kind, int index, const std::string& name) {
   return name.empty() ? fmt::format("{}[{}]", kind, index)
@@ -71,9 +96,28 @@ std::string ValidateWall(const proto::Wall& wall, int index, const proto::Rectan
 }  // namespace
 
 std::string ValidateMap(const proto::Map& map, double robot_radius_m) {
+  // Non-finite numbers first: every rule below compares numbers, and NaN passes them all.
+  const std::vector<std::string> insane = common::NonFiniteOrOversizedFields(map, kMaxName);
+  if (!insane.empty()) return insane.front();
   if (map.name().empty()) return "name: must not be empty";
   if (!RectangleValid(map.bounds())) return "bounds: must have positive width and height";
+  const double width = map.bounds().max().x() - map.bounds().min().x();
+  const double height = map.bounds().max().y() - map.bounds().min().y();
+  if (width > kMaxSide || height > kMaxSide) {
+    return fmt::format("bounds: at most {} m a side, got {} x {} m", kMaxSide, width, height);
+  }
   if (map.walls().empty()) return "walls: a map needs at least one wall";
+  int edges = 0;
+  for (const proto::Wall& wall : map.walls()) edges += EdgeCount(wall);
+  if (edges > kMaxEdges) return fmt::format("walls: at most {} wall edges, got {}", kMaxEdges, edges);
+  const double work = (width / kGridCell) * (height / kGridCell) * edges;
+  if (work > kMaxGridWork) {
+    return fmt::format("walls: {} edges over {} x {} m is too much to load (cells x edges = {:.3g}, at most {:.3g})",
+                       edges, width, height, work, kMaxGridWork);
+  }
+  if (map.regions_size() > kMaxRegionsOrScenarios || map.scenarios_size() > kMaxRegionsOrScenarios) {
+    return fmt::format("regions, scenarios: at most {} each", kMaxRegionsOrScenarios);
+  }
   for (int i = 0; i < map.walls_size(); ++i) {
     const std::string error = ValidateWall(map.walls(i), i, map.bounds());
     if (!error.empty()) return error;

@@ -105,6 +105,37 @@ TEST(MapLoader, DuplicateScenarioName) {
   EXPECT_NE(LoadError(kHeader + s + s).find("scenarios[1] 's': duplicate name"), std::string::npos);
 }
 
+TEST(MapLoader, NonFiniteNumbersAreRejectedByField) {
+  for (const char* value : {"inf", "-inf", "nan", "1e308"}) {
+    const std::string error = LoadError(std::string("name: \"t\"\nbounds { min { x: 0 y: 0 } max { x: ") + value +
+                                        " y: 10 } }\nwalls { segment { a { x: 1 y: 1 } b { x: 2 y: 2 } } }\n");
+    EXPECT_TRUE(error.find("bounds.max.x: must be finite") != std::string::npos ||
+                error.find("bounds: at most 100 m a side") != std::string::npos)
+        << value << ": " << error;
+  }
+}
+
+TEST(MapLoader, HugeBoundsAreRejectedBeforeAnyGridIsBuilt) {
+  const std::string error = LoadError(
+      "name: \"t\"\nbounds { min { x: -2000 y: -2000 } max { x: 2000 y: 2000 } }\n"
+      "walls { segment { a { x: 1 y: 1 } b { x: 2 y: 2 } } }\n");
+  EXPECT_NE(error.find("bounds: at most 100 m a side, got 4000 x 4000 m"), std::string::npos) << error;
+}
+
+TEST(MapLoader, AHundredThousandPointPolylineIsRejectedByItsEdgeCount) {
+  std::string text = "name: \"t\"\nbounds { min { x: 0 y: 0 } max { x: 10 y: 10 } }\nwalls { polyline {";
+  for (int i = 0; i < 100000; ++i) text += " points { x: " + std::to_string(1 + (i % 2) * 0.5) + " y: " + std::to_string(1 + i * 8e-5) + " }";
+  text += " } }\n";
+  const std::string error = LoadError(text);
+  EXPECT_NE(error.find("walls: at most 2000 wall edges, got 99999"), std::string::npos) << error.substr(0, 300);
+}
+
+TEST(MapLoader, ALongNameIsRejectedInOneShortLine) {
+  const std::string error = LoadError("name: \"" + std::string(200 << 10, 'n') + "\"\n" + kHeader.substr(kHeader.find('\n') + 1));
+  EXPECT_NE(error.find("name: must be at most 256 characters"), std::string::npos) << error.substr(0, 300);
+  EXPECT_LT(error.size(), 400u);
+}
+
 TEST(MapLoader, SyntaxErrorNamesLine) {
   EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y 2 } } }").find("bad_map.textproto:4:"),
             std::string::npos);

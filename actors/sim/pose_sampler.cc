@@ -50,4 +50,27 @@ bool PoseSampler::Sample(std::mt19937_64* rng, common::Pose2* start, Eigen::Vect
   return false;
 }
 
+std::string PoseSampler::Problem() const {
+  const double clearance = clearance_;
+  auto where = [&](proto::RegionKind kind, const char* name) {
+    return geometry_.HasRegion(kind) ? std::string("in its ") + name + " regions" : std::string("anywhere in bounds");
+  };
+  if (start_cells_.empty()) {
+    return "no free space for a start " + where(proto::SPAWN, "SPAWN") + " (" + std::to_string(clearance) +
+           " m from every wall, outside solid boxes)";
+  }
+  if (goal_cells_.empty()) {
+    return "no free space for a goal " + where(proto::GOAL, "GOAL") + " (" + std::to_string(clearance) +
+           " m from every wall, outside solid boxes)";
+  }
+  std::mt19937_64 rng(1);
+  common::Pose2 start;
+  Eigen::Vector2d goal;
+  if (!Sample(&rng, &start, &goal)) {
+    return "no start and goal " + std::to_string(options_.min_start_goal_distance_m()) +
+           " m apart in one connected free area";
+  }
+  return "";
+}
+
 }  // namespace lsnav::actors::sim

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "actors/sim/clearance_grid.h"
@@ -22,6 +23,10 @@ class PoseSampler {
 
   // Returns false if no valid pair was found within a bounded number of draws.
   bool Sample(std::mt19937_64* rng, common::Pose2* start, Eigen::Vector2d* goal) const;
+
+  // Why no start and goal can be drawn on this map (no free space where starts or goals
+  // are drawn, or none far enough apart and connected), or "" if they can.
+  std::string Problem() const;
 
   const ClearanceGrid& grid() const { return grid_; }
 

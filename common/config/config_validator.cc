@@ -126,6 +126,10 @@ void ValidateScanMatcher(const proto::ScanMatcherOptions& o, const Rules& r) {
   const double min_size = 16 * o.cell_size_m() * (1 << std::max(0, o.num_levels() - 1));
   r.Check(o.map_size_m() >= min_size, "map_size_m",
           fmt::format("must be >= 16 coarsest cells ({} m)", min_size), o.map_size_m());
+  // Each level is a square grid of floats: 4,096 finest cells a side is 64 MiB already.
+  const double max_size = 4096 * o.cell_size_m();
+  r.Check(o.map_size_m() <= max_size, "map_size_m", fmt::format("must be <= 4096 finest cells ({} m)", max_size),
+          o.map_size_m());
 }
 
 void ValidateLostDetector(const proto::LostDetectorOptions& o, const Rules& r) {

@@ -1,0 +1,54 @@
+#include "actors/env/nav_map.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "common/config/experiment_config.h"
+#include "tests/temp_path.h"
+
+namespace lsnav::actors::env {
+namespace {
+
+proto::ExperimentConfig Config() {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_TRUE(common::LoadExperimentConfig(common::kDefaultConfigPath, {}, &config, &error)) << error;
+  return config;
+}
+
+// A 10 x 10 m room with a solid box at (2-5, 2-5) and the given regions.
+std::string LoadError(const std::string& regions) {
+  const auto path = tests::TempPath("nav_map.textproto");
+  std::ofstream(path) << "name: \"t\"\nbounds { min { x: 0 y: 0 } max { x: 10 y: 10 } }\n"
+                         "walls { polyline { points { x: 1 y: 1 } points { x: 9 y: 1 } points { x: 9 y: 9 } "
+                         "points { x: 1 y: 9 } closed: true } }\n"
+                         "walls { rectangle { min { x: 2 y: 2 } max { x: 5 y: 5 } } }\n"
+                      << regions;
+  std::string error;
+  return NavMap::Load(path, Config(), &error) ? "" : error;
+}
+
+TEST(NavMap, FreeSpawnAndGoalRegionsLoad) {
+  EXPECT_EQ(LoadError("regions { name: \"s\" kind: SPAWN rectangle { min { x: 6 y: 6 } max { x: 8.5 y: 8.5 } } }\n"
+                      "regions { name: \"g\" kind: GOAL rectangle { min { x: 1.5 y: 6 } max { x: 4 y: 8.5 } } }\n"),
+            "");
+}
+
+TEST(NavMap, SpawnRegionsOnlyInsideASolidBoxAreRejected) {
+  const std::string error =
+      LoadError("regions { name: \"s\" kind: SPAWN rectangle { min { x: 2.5 y: 2.5 } max { x: 4.5 y: 4.5 } } }\n");
+  EXPECT_NE(error.find("nav_map.textproto: no free space for a start in its SPAWN regions"), std::string::npos)
+      << error;
+}
+
+TEST(NavMap, GoalsTooCloseToEveryStartAreRejected) {
+  // Both regions in one 0.6 m square: never min_start_goal_distance_m apart.
+  const std::string error =
+      LoadError("regions { name: \"s\" kind: SPAWN rectangle { min { x: 6 y: 6 } max { x: 6.6 y: 6.6 } } }\n"
+                "regions { name: \"g\" kind: GOAL rectangle { min { x: 6 y: 6 } max { x: 6.6 y: 6.6 } } }\n");
+  EXPECT_NE(error.find("no start and goal"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace lsnav::actors::env
