@@ -26,6 +26,7 @@ target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI1
 
 # The Fast DDS layer: participant, QoS and typed channels. Fast DDS types stay inside.
 add_library(lsnav_transport STATIC
+  transport/dds_drops.cc
   transport/dds_participant.cc
   transport/episode_stats_channel.cc
   transport/rejections.cc
@@ -33,10 +34,14 @@ add_library(lsnav_transport STATIC
   transport/weights_channel.cc)
 target_link_libraries(lsnav_transport PUBLIC lsnav_common PRIVATE lsnav_dds_types fastrtps fastcdr)
 
+# Test support: a peer with every field under the test's control.
+add_library(lsnav_transport_testing STATIC transport/hostile_peer.cc)
+target_link_libraries(lsnav_transport_testing PUBLIC lsnav_transport PRIVATE lsnav_dds_types fastrtps fastcdr)
+
 lsnav_add_test(transport_test
   SOURCES transport/episode_stats_channel_test.cc transport/sequence_channel_test.cc
           transport/weights_channel_test.cc
-  LIBS lsnav_transport)
+  LIBS lsnav_transport lsnav_transport_testing)
 
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc

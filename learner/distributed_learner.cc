@@ -10,6 +10,7 @@
 #include "common/cli/json_output.h"
 #include "common/math/wall_clock.h"
 #include "common/nn/network_layout.h"
+#include "common/transport/dds_drops.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/weights_channel.h"
@@ -88,6 +89,7 @@ struct DistributedLearner::Impl {
     CopyCounts(sequences->received(), status.mutable_sequences_received());
     CopyCounts(sequences->rejections().counts(), status.mutable_sequences_rejected());
     CopyCounts(StatsRejections(), status.mutable_episode_stats_rejected());
+    CopyCounts(common::DdsDrops::Counts(), status.mutable_dds_dropped());
     status.set_wall_seconds(run->seconds());
     status.set_success_rate_last_100(run->success_rate());
     status.set_weights_published_at(weights_published_at);
@@ -185,6 +187,7 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   CopyCounts(l.sequences->received(), summary->mutable_sequences_received());
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
   CopyCounts(l.StatsRejections(), summary->mutable_episode_stats_rejected());
+  CopyCounts(common::DdsDrops::Counts(), summary->mutable_dds_dropped());
   // Rates over the training time, not the drain that followed it.
   summary->set_sequences_per_s(l.Received() / train_seconds);
   summary->set_updates_per_s((summary->updates() - summary->resumed_from_update()) / train_seconds);

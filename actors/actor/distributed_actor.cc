@@ -11,6 +11,7 @@
 #include "common/cli/json_output.h"
 #include "common/math/wall_clock.h"
 #include "common/nn/network_layout.h"
+#include "common/transport/dds_drops.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/weights_channel.h"
@@ -94,6 +95,8 @@ struct DistributedActor::Impl {
     status.set_learner_present(sequences->LearnerPresent());
     status.clear_weights_rejected();
     for (const auto& [reason, count] : weights->rejections().counts()) (*status.mutable_weights_rejected())[reason] = count;
+    status.clear_dds_dropped();
+    for (const auto& [reason, count] : common::DdsDrops::Counts()) (*status.mutable_dds_dropped())[reason] = count;
     status.clear_progress_rejected();
     for (const auto& [reason, count] : sequences->rejections().counts()) {
       (*status.mutable_progress_rejected())[reason] = count;

@@ -7,6 +7,8 @@
 #include <cstring>
 
 #include "common/config/message_sanity.h"
+#include "common/nn/network_layout.h"
+#include "common/transport/sample_limits.h"
 
 namespace lsnav::common {
 namespace {
@@ -199,6 +201,24 @@ void ValidateNetwork(const proto::ExperimentConfig& c, const Rules& r) {
     r.AtLeast(fmt::format("dense_units[{}]", i), o.dense_units(i), 1);
   }
   if (o.dueling()) r.Fail("dueling", "dueling heads are not implemented yet, must be false");
+  // Samples are sized at compile time (common/transport/sample_limits.h).
+  r.Check(o.input_size() <= static_cast<int>(kMaxObservationSize), "input_size",
+          fmt::format("must be <= {} (the largest observation a sample holds)", kMaxObservationSize), o.input_size());
+  if (o.recurrent()) {
+    r.Check(o.lstm_hidden_size() <= static_cast<int>(kMaxLstmUnits), "lstm_hidden_size",
+            fmt::format("must be <= {} (the largest LSTM state a sample holds)", kMaxLstmUnits),
+            o.lstm_hidden_size());
+  }
+  bool sane = o.input_size() > 0 && o.num_actions() > 0 && (!o.recurrent() || o.lstm_hidden_size() > 0) &&
+              o.input_size() <= static_cast<int>(kMaxObservationSize) &&
+              (!o.recurrent() || o.lstm_hidden_size() <= static_cast<int>(kMaxLstmUnits));
+  for (int units : o.dense_units()) sane = sane && units > 0 && units <= 1 << 16;
+  if (sane) {
+    const int64_t floats = NetworkLayout(o).num_floats();
+    r.Check(floats <= kMaxWeights, "dense_units",
+            fmt::format("make a network of {} floats, more than the {} a weights sample holds", floats, kMaxWeights),
+            floats);
+  }
   const int actions = c.env().actions().angular_velocities_size();
   r.Check(o.num_actions() == actions, "num_actions",
           fmt::format("must equal the number of env.actions.angular_velocities ({})", actions),
@@ -208,6 +228,8 @@ void ValidateNetwork(const proto::ExperimentConfig& c, const Rules& r) {
 void ValidateReplay(const proto::ReplayOptions& o, const Rules& r) {
   r.AtLeast("capacity_sequences", o.capacity_sequences(), 1);
   r.AtLeast("sequence_length", o.sequence_length(), 2);
+  r.Check(o.sequence_length() <= static_cast<int>(kMaxSequenceSteps), "sequence_length",
+          fmt::format("must be <= {} (the longest sequence a sample holds)", kMaxSequenceSteps), o.sequence_length());
   r.AtLeast("burn_in", o.burn_in(), 0);
   r.Check(o.burn_in() < o.sequence_length(), "burn_in",
           fmt::format("must be < replay.sequence_length ({})", o.sequence_length()), o.burn_in());

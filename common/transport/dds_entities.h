@@ -11,6 +11,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "common/transport/dds_drops.h"
 #include "common/transport/dds_participant.h"
 
 namespace lsnav::common {
@@ -21,6 +22,22 @@ struct DdsParticipant::Entities {
   eprosima::fastdds::dds::Subscriber* subscriber = nullptr;
 };
 
+// A generated type support whose failures to deserialize are counted (DdsDrops
+// "malformed") and never escape as exceptions: a truncated sample or a string length of
+// 0xFFFFFFFF is dropped, whatever Fast CDR throws for it.
+template <typename PubSubType>
+class CountingTypeSupport : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      if (PubSubType::deserialize(payload, data)) return true;
+    } catch (...) {
+    }
+    DdsDrops::Count("malformed");
+    return false;
+  }
+};
+
 // The participant's topic `name` of the generated type PubSubType, registering the type
 // on first use (a writer and a reader in one participant share it). nullptr on failure.
 template <typename PubSubType>
@@ -28,7 +45,7 @@ eprosima::fastdds::dds::Topic* FindOrCreateTopic(eprosima::fastdds::dds::DomainP
                                                  const char* name) {
   namespace dds = eprosima::fastdds::dds;
   if (auto* existing = dynamic_cast<dds::Topic*>(participant->lookup_topicdescription(name))) return existing;
-  dds::TypeSupport type(new PubSubType());
+  dds::TypeSupport type(new CountingTypeSupport<PubSubType>());
   type.register_type(participant);
   return participant->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
 }
@@ -44,13 +61,19 @@ eprosima::fastdds::dds::DataWriter* CreateWriter(DdsParticipant::Entities& e, co
   return e.publisher->create_datawriter(topic, qos);
 }
 
-// The same for a reader, with an optional listener.
+// The same for a reader, with an optional listener. Its payloads are preallocated at the
+// type's maximum size (idl/sample_limits.idl) and never grown, so Fast DDS refuses a
+// bigger sample on arrival instead of taking it into memory; only a few are allocated up
+// front, the rest as the history needs them.
 template <typename PubSubType, typename SetQos>
 eprosima::fastdds::dds::DataReader* CreateReader(DdsParticipant::Entities& e, const char* name, SetQos set_qos,
                                                  eprosima::fastdds::dds::DataReaderListener* listener = nullptr) {
   eprosima::fastdds::dds::Topic* topic = FindOrCreateTopic<PubSubType>(e.participant, name);
   if (topic == nullptr) return nullptr;
   eprosima::fastdds::dds::DataReaderQos qos = e.subscriber->get_default_datareader_qos();
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
+  qos.resource_limits().allocated_samples = 1;
+  qos.resource_limits().extra_samples = 1;
   set_qos(&qos);
   return e.subscriber->create_datareader(topic, qos, listener);
 }

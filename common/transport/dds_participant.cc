@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "common/transport/dds_drops.h"
 #include "common/transport/dds_entities.h"
 
 namespace lsnav::common {
@@ -26,6 +27,7 @@ DdsParticipant::DdsParticipant(std::unique_ptr<Entities> entities, std::string e
 std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOptions& options,
                                                        const std::string& experiment_id, const std::string& name,
                                                        std::string* error, const std::string& partition) {
+  DdsDrops::Install();
   const std::string partition_name = partition.empty() ? experiment_id : partition;
   auto* factory = DomainParticipantFactory::get_instance();
   eprosima::fastdds::dds::DomainParticipantQos qos = factory->get_default_participant_qos();

@@ -65,7 +65,7 @@ TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
   ASSERT_TRUE(publisher->Publish(nan, 50));
   ASSERT_TRUE(publisher->Publish(Record(proto::OUTCOME_UNSPECIFIED, 10), 50));
   proto::EpisodeRecord long_name = Record(proto::SUCCESS, 10);
-  long_name.set_map(std::string(200 << 10, 'x'));
+  long_name.set_map(std::string(300, 'x'));  // over the limit, within the type's size
   ASSERT_TRUE(publisher->Publish(long_name, 50));
   ASSERT_TRUE(publisher->Publish(Record(proto::COLLISION, 7), 100));
   auto count = [&] {

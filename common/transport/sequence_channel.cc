@@ -12,7 +12,9 @@
 #include "common/peers/session_tracker.h"
 #include "common/transport/dds_entities.h"
 #include "common/transport/weights_channel.h"
+#include "common/transport/sample_limits.h"
 #include "lsnav/dds/ingest_progressPubSubTypes.h"
+#include "lsnav/dds/sample_limits.h"
 #include "lsnav/dds/sequencePubSubTypes.h"
 
 namespace lsnav::common {
@@ -20,12 +22,18 @@ namespace dds = eprosima::fastdds::dds;
 
 namespace {
 
+static_assert(kMaxSequenceSteps == lsnav::dds::MAX_SEQUENCE_STEPS && kMaxLstmUnits == lsnav::dds::MAX_LSTM_UNITS &&
+                  kMaxObservationFloats == lsnav::dds::MAX_OBSERVATION_FLOATS &&
+                  kMaxWeights == lsnav::dds::MAX_WEIGHTS && kMaxActorSessions == lsnav::dds::MAX_ACTOR_SESSIONS,
+              "common/transport/sample_limits.h and idl/sample_limits.idl disagree");
+
 using Clock = std::chrono::steady_clock;
 constexpr char kTopic[] = "lsnav_sequences";
 constexpr char kProgressTopic[] = "lsnav_ingest_progress";
 // Credit keeps the learner's reader far below this (actors x max_in_flight); it is only
-// the bound Fast DDS needs for a KEEP_ALL history.
-constexpr int kReaderCapacity = 1 << 16;
+// the bound Fast DDS needs for a KEEP_ALL history, and with payloads preallocated at the
+// type's maximum size (about 240 KB) the bound on the reader's memory too.
+constexpr int kReaderCapacity = 4096;
 // The learner reports progress at most this often while taking, and at least this often idle.
 constexpr auto kProgressMinPeriod = std::chrono::milliseconds(20);
 constexpr auto kProgressHeartbeat = std::chrono::milliseconds(250);
@@ -33,7 +41,7 @@ constexpr auto kLearnerSilence = std::chrono::seconds(2);
 // Sessions the learner remembers (numbers, counts), and how long one silent session
 // stays in the progress report: an actor paused longer gets its credit again once it
 // sends (it still holds the last report's).
-constexpr size_t kMaxSessions = 4096;
+constexpr size_t kMaxSessions = kMaxActorSessions;
 constexpr auto kReportedSilence = std::chrono::seconds(60);
 // A session's numbers rise by one per sequence; a gap is only the samples rejected in
 // between, so a bigger jump is not an honest actor's.

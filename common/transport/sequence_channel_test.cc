@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "common/transport/dds_drops.h"
+#include "common/transport/hostile_peer.h"
 #include "common/transport/transport_test_util.h"
 
 namespace lsnav::common {
@@ -177,6 +179,44 @@ TEST(SequenceChannel, MalformedSequencesAreCountedByReason) {
   ASSERT_TRUE(restarted->Publish(Valid(4)));
   ASSERT_TRUE(WaitFor([&] { return drain.count() == 2; }));
   EXPECT_EQ(subscriber->received().at(2), 2);
+}
+
+// What Fast DDS drops before the channel sees it (findings 3 and 9 of the hostile-input
+// issue): counted, and never blocking the stream for the honest actor.
+TEST(SequenceChannel, OversizeAndMalformedSamplesAreCountedAndTheStreamGoesOn) {
+  std::string error;
+  auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  auto hostile = HostilePeer::Create(ShmOnly(), kExperiment, &error);
+  ASSERT_NE(hostile, nullptr) << error;
+  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, &error);
+  auto publisher = SequencePublisher::Create(actor.get(), kShape, 7, 64, &error);
+  ASSERT_NE(subscriber, nullptr) << error;
+  Drain drain(subscriber.get());
+  ASSERT_TRUE(WaitFor([&] {
+    return publisher->HasCredit() && hostile->Matched(HostilePeer::Topic::kSequences) > 0 &&
+           hostile->Matched(HostilePeer::Topic::kRawSequences) > 0;
+  }));
+  const auto before = DdsDrops::Counts();
+  auto count = [&](const char* reason) {
+    const auto now = DdsDrops::Counts();
+    const int64_t was = before.count(reason) ? before.at(reason) : 0;
+    return (now.count(reason) ? now.at(reason) : 0) - was;
+  };
+  // 50 MB of observations: far over the type's maximum.
+  Sequence huge = Valid(1);
+  huge.observations.assign(50u << 18, 1.0f);
+  ASSERT_TRUE(hostile->SendSequence({kExperiment, 1, kShape.layout_hash, 9, 1, 1}, huge));
+  // Truncated CDR, and a string length of 0xFFFFFFFF.
+  ASSERT_TRUE(hostile->SendRawSequence({0x05, 0x00}));
+  ASSERT_TRUE(hostile->SendRawSequence({0xff, 0xff, 0xff, 0xff, 'x', 'y'}));
+  ASSERT_TRUE(WaitFor([&] { return count("oversize") >= 1 && count("malformed") >= 2; }, 10))
+      << "oversize " << count("oversize") << ", malformed " << count("malformed");
+  // The honest actor is still served, and nothing of the hostile one was taken.
+  ASSERT_TRUE(publisher->Publish(Valid(2)));
+  ASSERT_TRUE(WaitFor([&] { return drain.count() == 1; }));
+  EXPECT_EQ(drain.taken()[0].rewards[0], 2);
+  EXPECT_EQ(subscriber->received().count(9), 0u);
 }
 
 }  // namespace
