@@ -25,7 +25,7 @@ add_test(NAME ci_runs_readme_test_command
 # The distributed runtime over real Fast DDS on loopback, alone on the machine so that
 # its timings (a restarted actor acting within 2 s) are its own.
 add_executable(distributed_test distributed_test.cc)
-target_link_libraries(distributed_test PRIVATE lsnav_child_process lsnav_transport lsnav_common lsnav_test_process
+target_link_libraries(distributed_test PRIVATE lsnav_child_process lsnav_transport lsnav_transport_testing lsnav_common lsnav_test_process
                       GTest::gtest_main)
 target_compile_definitions(distributed_test PRIVATE ${lsnav_bins})
 add_dependencies(distributed_test lsnav lsnav-actor lsnav-learner)

@@ -19,6 +19,8 @@
 #include "common/cli/json_output.h"
 #include "common/config/experiment_config.h"
 #include "common/math/wall_clock.h"
+#include "common/nn/network_layout.h"
+#include "common/transport/hostile_peer.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/transport_test_util.h"
 #include "lsnav/proto/bench.pb.h"
@@ -284,6 +286,172 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
       },
       30));
   EXPECT_NE(Log("learner.log").find("rejected sample #1 for layout_hash"), std::string::npos);
+}
+
+// Resident memory of process `pid`, kB (0 if gone).
+int64_t RssKb(int pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stoll(line.substr(6));
+  }
+  return 0;
+}
+
+int64_t Count(const google::protobuf::Map<std::string, int64_t>& counts, const std::string& key) {
+  const auto it = counts.find(key);
+  return it == counts.end() ? 0 : it->second;
+}
+
+// The hostile-input issue's peer, over real Fast DDS during a real `lsnav train`: each
+// sample kind that once crashed, poisoned, stalled or faked a run is sent, and the run
+// must go on with every rejection counted and the real actor's figures intact.
+TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
+  std::vector<std::string> args = {LSNAV_BIN, "train", "--config", "configs/paper.textproto", "--actors", "1",
+                                   "--minutes", "1.2", "--out", dir_};
+  for (const auto& a : Overrides(experiment_)) args.push_back(a);
+  ChildProcess* train = Spawn("train", args, "train.log");
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().updates() > 50; }, 60)) << Log("train.log");
+  const std::string launch = Log("train.log");
+  const size_t pid_at = launch.find("learner (pid ");
+  ASSERT_NE(pid_at, std::string::npos) << launch;
+  const int learner_pid = std::stoi(launch.substr(pid_at + 13));
+  // The launcher suffixes the experiment id with its host and pid: read the one it runs.
+  const size_t id_at = launch.find("experiment ");
+  ASSERT_NE(id_at, std::string::npos) << launch;
+  const std::string experiment = launch.substr(id_at + 11, launch.find(':', id_at) - id_at - 11);
+
+  proto::TransportOptions transport;
+  transport.set_domain_id(kDomain);
+  transport.set_kind(proto::SHM_AND_UDP);
+  transport.set_shm_segment_size_bytes(8 << 20);
+  transport.set_socket_buffer_bytes(4 << 20);
+  transport.add_udp_interfaces("127.0.0.1");
+  std::string error;
+  // In the run's partition (an outsider can read its id from the weights).
+  auto hostile = common::HostilePeer::Create(transport, experiment, &error);
+  ASSERT_NE(hostile, nullptr) << error;
+  ASSERT_TRUE(common::WaitFor([&] { return hostile->LearnerSession() != 0 && !hostile->ActorSessions().empty(); }, 20))
+      << "learner session " << hostile->LearnerSession() << ", actor sessions " << hostile->ActorSessions().size();
+  const uint64_t learner_session = hostile->LearnerSession();
+  const common::HostilePeer::ActorSession victim = hostile->ActorSessions().front();
+
+  proto::ExperimentConfig config;
+  ASSERT_TRUE(common::LoadExperimentConfig("configs/paper.textproto", {}, &config, &error)) << error;
+  const common::SequenceShape shape = common::SequenceShapeOf(config);
+  auto honest_looking = [&] {
+    common::Sequence s;
+    s.length = shape.length;
+    s.observation_size = shape.observation_size;
+    s.observations.assign((shape.length + 1) * shape.observation_size, 0.5f);
+    s.actions.assign(shape.length, 1);
+    s.rewards.assign(shape.length, 0.1f);
+    s.discounts.assign(shape.length, 1);
+    s.valid.assign(shape.length, 1);
+    s.initial_h.assign(shape.hidden_size, 0);
+    s.initial_c.assign(shape.hidden_size, 0);
+    return s;
+  };
+  const uint64_t own_session = 0xbad5e55;
+  uint64_t number = 1;
+  auto header = [&](uint32_t actor, uint64_t session, uint64_t n) {
+    return common::HostilePeer::SequenceHeader{experiment, 1, shape.layout_hash, actor, session, n};
+  };
+  // 1. An action out of range, 2. a reward of 3e38, and a priority that would pin sampling.
+  common::Sequence bad_action = honest_looking();
+  bad_action.actions[3] = shape.num_actions;
+  ASSERT_TRUE(hostile->SendSequence(header(77, own_session, number++), bad_action));
+  common::Sequence huge_reward = honest_looking();
+  huge_reward.rewards[2] = 3e38f;
+  ASSERT_TRUE(hostile->SendSequence(header(77, own_session, number++), huge_reward));
+  common::Sequence pinned = honest_looking();
+  pinned.priority = 1e30f;
+  ASSERT_TRUE(hostile->SendSequence(header(77, own_session, number++), pinned));
+  // 6. The overheard actor session, numbered 2^64 - 1.
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(hostile->SendSequence(header(victim.actor_id, victim.session, UINT64_MAX), honest_looking()));
+  }
+  // 4. Weights poisoning: all zero, and plausible-looking, on the learner's own session.
+  const int64_t floats = common::NetworkLayout(config.network()).num_floats();
+  ASSERT_TRUE(hostile->SendWeights(experiment, shape.layout_hash, learner_session, UINT64_MAX - 1,
+                                   std::vector<float>(floats, 0.0f)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::vector<float> noise(floats);
+  for (int64_t i = 0; i < floats; ++i) noise[i] = 0.01f * static_cast<float>(i % 97) - 0.3f;
+  ASSERT_TRUE(hostile->SendWeights(experiment, shape.layout_hash, learner_session, UINT64_MAX - 1, noise));
+  // 5. Forged ingest progress: unlimited credit for the real actor.
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(hostile->SendProgress(experiment, learner_session, {victim.session}, {uint64_t{1} << 40}));
+  }
+  // 7. A reliable reader that never reads.
+  ASSERT_TRUE(hostile->AddSilentSequenceReader());
+  // 8. Forged episode records: 300 successes in the real actor's name, and garbage.
+  proto::EpisodeRecord success;
+  success.set_map("train");
+  success.set_outcome(proto::SUCCESS);
+  success.set_steps(50);
+  success.set_episode_return(150);
+  success.set_path_length_m(4);
+  success.set_shortest_path_m(4);
+  success.set_spl(1);
+  for (int i = 0; i < 300; ++i) ASSERT_TRUE(hostile->SendEpisode(experiment, victim.actor_id, victim.session, success));
+  proto::EpisodeRecord garbage = success;
+  garbage.set_steps(-1);
+  ASSERT_TRUE(hostile->SendEpisode(experiment, 77, own_session, garbage));
+  garbage = success;
+  garbage.set_max_log10_det(std::nan(""));
+  ASSERT_TRUE(hostile->SendEpisode(experiment, 77, own_session, garbage));
+  garbage = success;
+  garbage.set_spl(-5);
+  ASSERT_TRUE(hostile->SendEpisode(experiment, 77, own_session, garbage));
+  // 9. Malformed CDR.
+  ASSERT_TRUE(hostile->SendRawSequence({0x05, 0x00}));
+  ASSERT_TRUE(hostile->SendRawSequence({0xff, 0xff, 0xff, 0xff, 'x', 'y'}));
+  // 3. 50 MB samples, a stream of them.
+  const int64_t rss_before = RssKb(learner_pid);
+  common::Sequence huge = honest_looking();
+  huge.observations.assign(50u << 18, 1.0f);
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(hostile->SendSequence(header(77, own_session, number++), huge));
+
+  // The actor keeps sending past the silent reader, and the learner keeps training.
+  const int64_t sent = ActorStatus(0).sequences_sent();
+  const int64_t updates = LearnerStatus().updates();
+  ASSERT_TRUE(common::WaitFor(
+      [&] { return ActorStatus(0).sequences_sent() > sent + 200 && LearnerStatus().updates() > updates + 100; }, 30))
+      << Log("train.log");
+  const int64_t rss_after = RssKb(learner_pid);
+  std::printf("learner RSS %ld kB before the 50 MB samples, %ld kB after\n", static_cast<long>(rss_before),
+              static_cast<long>(rss_after));
+  EXPECT_LT(rss_after - rss_before, 100 * 1024);
+
+  ASSERT_TRUE(train->WaitFor(120)) << Log("train.log");
+  EXPECT_TRUE(train->exited_cleanly()) << train->DescribeExit() << "\n" << Log("train.log");
+  proto::TrainingSummary summary;
+  ASSERT_TRUE(common::ReadJsonFile(dir_ + "/summary.json", &summary)) << Log("train.log");
+  EXPECT_EQ(summary.sequences_sent().at("0"), summary.sequences_received().at("0"));
+  EXPECT_EQ(summary.sequences_received().count("77"), 0u);
+  EXPECT_GE(Count(summary.sequences_rejected(), "action"), 1);
+  EXPECT_GE(Count(summary.sequences_rejected(), "reward"), 1);
+  EXPECT_GE(Count(summary.sequences_rejected(), "priority"), 1);
+  EXPECT_GE(Count(summary.sequences_rejected(), "session_writer"), 3);
+  EXPECT_GE(Count(summary.dds_dropped(), "oversize"), 1);
+  EXPECT_GE(Count(summary.dds_dropped(), "malformed"), 2);
+  EXPECT_GE(Count(summary.episode_stats_rejected(), "steps"), 1);
+  EXPECT_GE(Count(summary.episode_stats_rejected(), "max_log10_det"), 1);
+  EXPECT_GE(Count(summary.episode_stats_rejected(), "spl"), 1);
+  EXPECT_EQ(summary.skipped_updates(), 0);
+  EXPECT_EQ(summary.weights_withheld(), 0);
+  // The real actor ended on the learner's real weights, and refused the forged ones.
+  const proto::ActorStatus actor = ActorStatus(0);
+  EXPECT_EQ(actor.weights_version(), summary.weights_version_final());
+  EXPECT_GE(Count(actor.weights_rejected(), "degenerate"), 1);
+  EXPECT_GE(Count(actor.weights_rejected(), "other_learner"), 1);
+  EXPECT_GE(Count(actor.progress_rejected(), "other_learner"), 1);
+  // The summary's episodes, and so its success rate, are the real actor's alone.
+  std::ifstream records(dir_ + "/episodes.jsonl");
+  int64_t lines = 0;
+  for (std::string line; std::getline(records, line);) ++lines;
+  EXPECT_EQ(lines, actor.episodes());
+  EXPECT_EQ(summary.episodes(), actor.episodes());
 }
 
 TEST_F(Distributed, AnActorWithoutALearnerGivesUpWithOneClearLine) {

@@ -117,11 +117,13 @@ std::unique_ptr<HostilePeer> HostilePeer::Create(const proto::TransportOptions& 
         q->durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
         q->history().kind = dds::KEEP_LAST_HISTORY_QOS;
         q->history().depth = 1;
-      },
-      impl.get());
+      });
   impl->sequence_reader = CreateReader<lsnav::dds::SequenceSamplePubSubType>(
-      e, "lsnav_sequences", [](dds::DataReaderQos* q) { q->reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS; },
-      impl.get());
+      e, "lsnav_sequences", [](dds::DataReaderQos* q) { q->reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS; });
+  // Listening only once both pointers are set: a callback that ran before could not tell
+  // its reader, would take nothing, and Fast DDS would not call it again.
+  if (impl->weights_reader) impl->weights_reader->set_listener(impl.get());
+  if (impl->sequence_reader) impl->sequence_reader->set_listener(impl.get());
   // The raw writer needs a participant of its own: one participant cannot register two
   // types under one name.
   impl->raw_participant = DdsParticipant::Create(transport, experiment_id, "hostile-raw", error, partition);
@@ -234,6 +236,16 @@ std::vector<HostilePeer::ActorSession> HostilePeer::ActorSessions() const {
   std::vector<ActorSession> out;
   for (const auto& [session, a] : impl_->actors) out.push_back(a);
   return out;
+}
+
+int HostilePeer::HeardWriters() const {
+  int n = 0;
+  for (dds::DataReader* r : {impl_->weights_reader, impl_->sequence_reader}) {
+    dds::SubscriptionMatchedStatus status;
+    r->get_subscription_matched_status(status);
+    n += status.current_count;
+  }
+  return n;
 }
 
 int HostilePeer::Matched(Topic topic) const {

@@ -54,6 +54,8 @@ class HostilePeer {
   enum class Topic { kSequences, kRawSequences, kWeights, kProgress, kEpisodes };
   // Readers matched on its writer of `topic`.
   int Matched(Topic topic) const;
+  // Writers its weights and sequence readers have matched.
+  int HeardWriters() const;
 
  private:
   struct Impl;
