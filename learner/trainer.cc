@@ -58,6 +58,15 @@ Batch ToBatch(const std::vector<SampledSequence>& samples, int hidden) {
   return out;
 }
 
+// An exception's text as a short single line, for a one-line error.
+std::string OneLine(const std::string& what) {
+  std::string line = what.substr(0, 120);
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return line;
+}
+
 }  // namespace
 
 struct Trainer::Model {
@@ -237,7 +246,10 @@ bool Trainer::Load(const std::string& path, std::string* error) {
     archive.read("updates", updates);
     updates_ = updates.item<int64_t>();
   } catch (const c10::Error& e) {
-    *error = path + ": not a readable lsnav checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 120) + ")";
+    *error = path + ": not a readable lsnav checkpoint (" + OneLine(e.what_without_backtrace()) + ")";
+    return false;
+  } catch (const std::exception& e) {  // torch's script reader throws its own (found by fuzzing)
+    *error = path + ": not a readable lsnav checkpoint (" + OneLine(e.what()) + ")";
     return false;
   }
   return true;

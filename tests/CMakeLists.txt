@@ -12,6 +12,9 @@ lsnav_add_test(cli_test SOURCES cli_test.cc health_test.cc locdemo_test.cc rende
 target_compile_definitions(cli_test PRIVATE ${lsnav_bins})
 add_dependencies(cli_test lsnav lsnav-actor lsnav-learner)
 
+# Deterministic mutations of every loader and sample check (the hostile-input issue).
+lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES})
+
 # The install script is idempotent: after the build it finds everything installed.
 add_test(NAME install_deps_is_idempotent COMMAND ${PROJECT_SOURCE_DIR}/scripts/install-deps.sh)
 set_tests_properties(install_deps_is_idempotent PROPERTIES

@@ -2,6 +2,8 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include "common/config/message_sanity.h"
+
 namespace lsnav::actors::sim {
 
 bool ReadTrajectories(const std::string& path, std::vector<proto::Trajectory>* trajectories,
@@ -18,7 +20,9 @@ bool ReadTrajectories(const std::string& path, std::vector<proto::Trajectory>* t
     proto::Trajectory trajectory;
     const auto status = google::protobuf::util::JsonStringToMessage(line, &trajectory);
     if (!status.ok()) {
-      *error = path + ":" + std::to_string(line_number) + ": " + std::string(status.message());
+      // The parser's message quotes the line and points under it: keep its first line.
+      const std::string message(status.message());
+      *error = path + ":" + std::to_string(line_number) + ": " + common::ShortValue(message.substr(0, message.find('\n')));
       return false;
     }
     trajectories->push_back(std::move(trajectory));
