@@ -12,6 +12,9 @@ lsnav_add_test(cli_test SOURCES cli_test.cc health_test.cc locdemo_test.cc rende
 target_compile_definitions(cli_test PRIVATE ${lsnav_bins})
 add_dependencies(cli_test lsnav lsnav-actor lsnav-learner)
 
+# The sanitizer run's canary (scripts/sanitize.sh runs it and expects ASan's report).
+add_executable(asan_canary canary/asan_canary.cc)
+
 # Deterministic mutations of every loader and sample check (the hostile-input issue).
 lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES})
 
