@@ -14,6 +14,8 @@ add_dependencies(cli_test lsnav lsnav-actor lsnav-learner)
 
 # The sanitizer run's canary (scripts/sanitize.sh runs it and expects ASan's report).
 add_executable(asan_canary canary/asan_canary.cc)
+# UBSan's object-size check would report the read first; the canary is AddressSanitizer's.
+target_compile_options(asan_canary PRIVATE -fno-sanitize=undefined)
 
 # Deterministic mutations of every loader and sample check (the hostile-input issue).
 lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES})

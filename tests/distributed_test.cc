@@ -46,6 +46,21 @@ std::vector<std::string> Overrides(const std::string& experiment) {
           "--set", "experiment_id=" + experiment};
 }
 
+// A sequence of this shape as an honest actor would send it.
+common::Sequence HonestSequence(const common::SequenceShape& shape) {
+  common::Sequence s;
+  s.length = shape.length;
+  s.observation_size = shape.observation_size;
+  s.observations.assign((shape.length + 1) * shape.observation_size, 0.5f);
+  s.actions.assign(shape.length, 1);
+  s.rewards.assign(shape.length, 0.1f);
+  s.discounts.assign(shape.length, 1);
+  s.valid.assign(shape.length, 1);
+  s.initial_h.assign(shape.hidden_size, 0);
+  s.initial_c.assign(shape.hidden_size, 0);
+  return s;
+}
+
 class Distributed : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -244,19 +259,7 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
   ASSERT_TRUE(common::WaitFor([&] {
     return from_foreign->matched() > 0 && wrong_layout->HasCredit() && careless->HasCredit() && twin->HasCredit();
   }, 10));
-  auto valid = [&] {
-    common::Sequence s;
-    s.length = shape.length;
-    s.observation_size = shape.observation_size;
-    s.observations.assign((shape.length + 1) * shape.observation_size, 0.5f);
-    s.actions.assign(shape.length, 1);
-    s.rewards.assign(shape.length, 0.1f);
-    s.discounts.assign(shape.length, 1);
-    s.valid.assign(shape.length, 1);
-    s.initial_h.assign(shape.hidden_size, 0);
-    s.initial_c.assign(shape.hidden_size, 0);
-    return s;
-  };
+  auto valid = [&] { return HonestSequence(shape); };
   ASSERT_TRUE(from_foreign->Publish(valid()));
   ASSERT_TRUE(wrong_layout->Publish(valid()));
   ASSERT_TRUE(careless->Publish(valid()));  // its number 1 is fine
@@ -338,19 +341,7 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
   proto::ExperimentConfig config;
   ASSERT_TRUE(common::LoadExperimentConfig("configs/paper.textproto", {}, &config, &error)) << error;
   const common::SequenceShape shape = common::SequenceShapeOf(config);
-  auto honest_looking = [&] {
-    common::Sequence s;
-    s.length = shape.length;
-    s.observation_size = shape.observation_size;
-    s.observations.assign((shape.length + 1) * shape.observation_size, 0.5f);
-    s.actions.assign(shape.length, 1);
-    s.rewards.assign(shape.length, 0.1f);
-    s.discounts.assign(shape.length, 1);
-    s.valid.assign(shape.length, 1);
-    s.initial_h.assign(shape.hidden_size, 0);
-    s.initial_c.assign(shape.hidden_size, 0);
-    return s;
-  };
+  auto honest_looking = [&] { return HonestSequence(shape); };
   const uint64_t own_session = 0xbad5e55;
   uint64_t number = 1;
   auto header = [&](uint32_t actor, uint64_t session, uint64_t n) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/transport/dds_entities.h"
+#include "common/transport/sample_fields.h"
 #include "common/transport/weights_channel.h"
 #include "lsnav/dds/episode_statsPubSubTypes.h"
 
@@ -59,20 +60,7 @@ bool EpisodeStatsPublisher::Publish(const proto::EpisodeRecord& r, uint64_t poli
   s.actor_id(impl_->actor_id);
   s.session(impl_->session);
   s.policy_version(policy_version);
-  s.map_name(r.map());
-  s.scenario(r.scenario());
-  s.seed(r.seed());
-  s.outcome(static_cast<uint32_t>(r.outcome()));
-  s.steps(static_cast<uint32_t>(r.steps()));
-  s.episode_return(r.episode_return());
-  s.path_length_m(r.path_length_m());
-  s.shortest_path_m(r.shortest_path_m());
-  s.spl(r.spl());
-  s.max_log10_det(r.max_log10_det());
-  s.mean_log10_det(r.mean_log10_det());
-  s.unsafe_steps(static_cast<uint32_t>(r.unsafe_steps()));
-  s.entered_unsafe(r.entered_unsafe());
-  s.final_position_error_m(r.final_position_error_m());
+  FillEpisodeRecord(r, &s);
   return impl_->writer->write(&s);
 }
 

@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "common/transport/dds_entities.h"
+#include "common/transport/sample_fields.h"
 #include "lsnav/dds/episode_statsPubSubTypes.h"
 #include "lsnav/dds/ingest_progressPubSubTypes.h"
 #include "lsnav/dds/sequencePubSubTypes.h"
@@ -153,17 +154,7 @@ bool HostilePeer::SendSequence(const SequenceHeader& h, const Sequence& b) {
   s.actor_id(h.actor_id);
   s.session(h.session);
   s.sequence_number(h.sequence_number);
-  s.policy_version(b.policy_version);
-  s.length(static_cast<uint32_t>(b.length));
-  s.observation_size(static_cast<uint32_t>(b.observation_size));
-  s.observations(b.observations);
-  s.actions(std::vector<int32_t>(b.actions.begin(), b.actions.end()));
-  s.rewards(b.rewards);
-  s.discounts(b.discounts);
-  s.valid(b.valid);
-  s.initial_h(b.initial_h);
-  s.initial_c(b.initial_c);
-  s.priority(b.priority);
+  FillSequenceBody(b, &s);
   return impl_->sequences->write(&s);
 }
 
@@ -197,20 +188,7 @@ bool HostilePeer::SendEpisode(const std::string& experiment_id, uint32_t actor_i
   s.schema_version(1);
   s.actor_id(actor_id);
   s.session(session);
-  s.map_name(r.map());
-  s.scenario(r.scenario());
-  s.seed(r.seed());
-  s.outcome(static_cast<uint32_t>(r.outcome()));
-  s.steps(static_cast<uint32_t>(r.steps()));
-  s.episode_return(r.episode_return());
-  s.path_length_m(r.path_length_m());
-  s.shortest_path_m(r.shortest_path_m());
-  s.spl(r.spl());
-  s.max_log10_det(r.max_log10_det());
-  s.mean_log10_det(r.mean_log10_det());
-  s.unsafe_steps(static_cast<uint32_t>(r.unsafe_steps()));
-  s.entered_unsafe(r.entered_unsafe());
-  s.final_position_error_m(r.final_position_error_m());
+  FillEpisodeRecord(r, &s);
   return impl_->episodes->write(&s);
 }
 

@@ -12,6 +12,7 @@
 #include "common/peers/session_tracker.h"
 #include "common/transport/dds_entities.h"
 #include "common/transport/weights_channel.h"
+#include "common/transport/sample_fields.h"
 #include "common/transport/sample_limits.h"
 #include "lsnav/dds/ingest_progressPubSubTypes.h"
 #include "lsnav/dds/sample_limits.h"
@@ -164,17 +165,7 @@ bool SequencePublisher::Publish(const Sequence& s) {
   sample.actor_id(impl_->actor_id);
   sample.session(impl_->session);
   sample.sequence_number(next_number_);
-  sample.policy_version(s.policy_version);
-  sample.length(s.length);
-  sample.observation_size(s.observation_size);
-  sample.observations(s.observations);
-  sample.actions(std::vector<int32_t>(s.actions.begin(), s.actions.end()));
-  sample.rewards(s.rewards);
-  sample.discounts(s.discounts);
-  sample.valid(s.valid);
-  sample.initial_h(s.initial_h);
-  sample.initial_c(s.initial_c);
-  sample.priority(s.priority);
+  FillSequenceBody(s, &sample);
   if (!impl_->writer->write(&sample)) return false;
   ++next_number_;
   std::lock_guard<std::mutex> lock(impl_->mutex);
