@@ -15,12 +15,15 @@
 
 namespace lsnav::common {
 
-// Actor -> learner, on "lsnav_sequences": RELIABLE + KEEP_ALL, so nothing is lost.
+// Actor -> learner, on "lsnav_sequences": RELIABLE, the learner's reader KEEP_ALL, so
+// nothing is lost (the actor's writer is KEEP_LAST, twice the credit window, so that no
+// other reader can hold it back).
 // Flow control is by credit: the learner reports on "lsnav_ingest_progress" how many
 // sequences it has taken from this actor, and the actor publishes only while fewer than
 // `max_in_flight` are outstanding. So a slow learner slows the actors, and no history
 // ever fills (a full KEEP_ALL reader stalls its writer for good in Fast DDS 2.9).
-// Each actor process numbers its sequences from 1 within its session.
+// Each actor process numbers its sequences from 1 within its session. Credit comes only
+// from the learner the actor follows (CreditLedger).
 class SequencePublisher {
  public:
   static std::unique_ptr<SequencePublisher> Create(DdsParticipant* participant, const SequenceShape& shape,
