@@ -46,6 +46,17 @@ std::vector<std::string> Overrides(const std::string& experiment) {
           "--set", "experiment_id=" + experiment};
 }
 
+// The runs' transport, for a peer of the test's own: SHM + UDP on 127.0.0.1, this domain.
+proto::TransportOptions LoopbackTransport() {
+  proto::TransportOptions transport;
+  transport.set_domain_id(kDomain);
+  transport.set_kind(proto::SHM_AND_UDP);
+  transport.set_shm_segment_size_bytes(8 << 20);
+  transport.set_socket_buffer_bytes(4 << 20);
+  transport.add_udp_interfaces("127.0.0.1");
+  return transport;
+}
+
 // A sequence of this shape as an honest actor would send it.
 common::Sequence HonestSequence(const common::SequenceShape& shape) {
   common::Sequence s;
@@ -234,12 +245,7 @@ TEST_F(Distributed, MalformedSamplesAreCountedByReasonWhileTrainingGoesOn) {
   const int64_t updates_before = LearnerStatus().updates();
 
   // Play misbehaving peers in the learner's partition.
-  proto::TransportOptions transport;
-  transport.set_domain_id(kDomain);
-  transport.set_kind(proto::SHM_AND_UDP);
-  transport.set_shm_segment_size_bytes(8 << 20);
-  transport.set_socket_buffer_bytes(4 << 20);
-  transport.add_udp_interfaces("127.0.0.1");
+  const proto::TransportOptions transport = LoopbackTransport();
   std::string error;
   auto foreign = common::DdsParticipant::Create(transport, "another-experiment", "intruder", &error, experiment_);
   auto peer = common::DdsParticipant::Create(transport, experiment_, "intruder", &error);
@@ -323,12 +329,7 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
   ASSERT_NE(id_at, std::string::npos) << launch;
   const std::string experiment = launch.substr(id_at + 11, launch.find(':', id_at) - id_at - 11);
 
-  proto::TransportOptions transport;
-  transport.set_domain_id(kDomain);
-  transport.set_kind(proto::SHM_AND_UDP);
-  transport.set_shm_segment_size_bytes(8 << 20);
-  transport.set_socket_buffer_bytes(4 << 20);
-  transport.add_udp_interfaces("127.0.0.1");
+  const proto::TransportOptions transport = LoopbackTransport();
   std::string error;
   // In the run's partition (an outsider can read its id from the weights).
   auto hostile = common::HostilePeer::Create(transport, experiment, &error);

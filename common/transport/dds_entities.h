@@ -80,19 +80,21 @@ eprosima::fastdds::dds::DataReader* CreateReader(DdsParticipant::Entities& e, co
 
 // A stable 64-bit id of the DDS writer a sample came from (its GUID, hashed): what ties a
 // session id, which any peer can copy, to the one writer that first used it.
-inline uint64_t WriterId(const eprosima::fastdds::dds::InstanceHandle_t& publication) {
-  uint64_t hash = 1469598103934665603ull;  // FNV-1a
-  for (int i = 0; i < 16; ++i) hash = (hash ^ publication.value[i]) * 1099511628211ull;
+// FNV-1a of the first `bytes` of a GUID handle.
+inline uint64_t HashGuid(const eprosima::fastdds::dds::InstanceHandle_t& handle, int bytes) {
+  uint64_t hash = 1469598103934665603ull;
+  for (int i = 0; i < bytes; ++i) hash = (hash ^ handle.value[i]) * 1099511628211ull;
   return hash;
+}
+inline uint64_t WriterId(const eprosima::fastdds::dds::InstanceHandle_t& publication) {
+  return HashGuid(publication, 16);
 }
 inline uint64_t WriterId(const eprosima::fastdds::dds::SampleInfo& info) { return WriterId(info.publication_handle); }
 
 // The same for the writer's participant (the GUID's 12-byte prefix): one process's
 // writers of different topics share it.
 inline uint64_t ParticipantId(const eprosima::fastdds::dds::SampleInfo& info) {
-  uint64_t hash = 1469598103934665603ull;
-  for (int i = 0; i < 12; ++i) hash = (hash ^ info.publication_handle.value[i]) * 1099511628211ull;
-  return hash;
+  return HashGuid(info.publication_handle, 12);
 }
 
 // RELIABLE + KEEP_ALL bounded to `max_samples`: a full history makes write() block (and
