@@ -19,7 +19,7 @@ namespace {
 // One `lsnav bench NAME`: load the config, run `count` iterations, print one JSON object
 // with --json or `print`'s table otherwise. Every benchmark shares this shape.
 template <typename Result>
-void AddBenchmark(CLI::App* bench, int* exit_code, const std::string& name, const std::string& description,
+CLI::App* AddBenchmark(CLI::App* bench, int* exit_code, const std::string& name, const std::string& description,
                   const std::string& count_flag, const std::string& count_help, int count,
                   std::function<bool(const proto::ExperimentConfig&, int, Result*, std::string*)> run,
                   std::function<void(const Result&)> print) {
@@ -50,6 +50,7 @@ void AddBenchmark(CLI::App* bench, int* exit_code, const std::string& name, cons
     }
     *exit_code = 0;
   });
+  return cmd;
 }
 
 void PrintSim(const proto::SimBenchmark& r) {
@@ -88,19 +89,22 @@ void PrintLearner(const proto::LearnerBenchmark& r) {
 }
 
 void PrintSystem(const proto::SystemBenchmark& r) {
-  std::printf("map %s, %s, %.0f s per run, one after another\n", r.map().c_str(), r.transport().c_str(),
-              r.seconds_per_run());
-  std::printf("  in-process        env steps/s %7.0f  sequences/s %5.0f  updates/s %5.1f  cpu %.2f cores\n",
-              r.inprocess_env_steps_per_s(), r.inprocess_sequences_per_s(), r.inprocess_updates_per_s(),
-              r.inprocess_cpu_cores());
+  std::printf("map %s, %s, %.0f s per run, one after another, medians of %d rounds\n", r.map().c_str(),
+              r.transport().c_str(), r.seconds_per_run(), r.repeats());
+  std::printf("  in-process        env steps/s %7.0f (steady %4.0f)  sequences/s %5.0f  updates/s %5.1f  cpu %.2f "
+              "cores\n",
+              r.inprocess_env_steps_per_s(), r.inprocess_steady_env_steps_per_s(), r.inprocess_sequences_per_s(),
+              r.inprocess_updates_per_s(), r.inprocess_cpu_cores());
   for (const auto& p : r.scaling()) {
-    std::printf("  %d actor(s) + DDS  env steps/s %7.0f  sequences/s %5.0f  updates/s %5.1f  cpu learner %.2f, "
-                "actors %.2f\n",
-                p.actors(), p.env_steps_per_s(), p.sequences_per_s(), p.updates_per_s(), p.learner_cpu_cores(),
-                p.actors_cpu_cores());
+    std::printf("  %d actor(s) + DDS  env steps/s %7.0f (steady %4.0f)  sequences/s %5.0f  updates/s %5.1f  cpu "
+                "learner %.2f, actors %.2f\n",
+                p.actors(), p.env_steps_per_s(), p.steady_env_steps_per_s(), p.sequences_per_s(), p.updates_per_s(),
+                p.learner_cpu_cores(), p.actors_cpu_cores());
   }
-  std::printf("  dds over in-process (%d actors) x%.2f; weights latency p50 %.2f ms, p99 %.2f ms (%d samples)\n",
-              r.actors(), r.dds_over_inprocess(), r.weights_latency_p50_ms(), r.weights_latency_p99_ms(),
+  std::printf("  dds over in-process (%d actors) x%.2f steady (rounds:", r.actors(), r.dds_over_inprocess());
+  for (double ratio : r.dds_over_inprocess_per_repeat()) std::printf(" %.2f", ratio);
+  std::printf("), x%.2f over the whole runs; weights latency p50 %.2f ms, p99 %.2f ms (%d samples)\n",
+              r.dds_over_inprocess_whole_run(), r.weights_latency_p50_ms(), r.weights_latency_p99_ms(),
               r.weights_latency_samples());
 }
 
@@ -124,9 +128,17 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
         return true;
       },
       PrintLearner);
-  AddBenchmark<proto::SystemBenchmark>(bench, exit_code, "system",
-                                       "learner + 1, 2, 4 actor processes over Fast DDS against in-process training",
-                                       "--seconds", "seconds per run", 20, RunSystemBenchmark, PrintSystem);
+  auto repeats = std::make_shared<int>(3);
+  CLI::App* system = AddBenchmark<proto::SystemBenchmark>(
+      bench, exit_code, "system", "learner + 1, 2, 4 actor processes over Fast DDS against in-process training",
+      "--seconds", "seconds per run", 20,
+      [repeats](const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* r, std::string* error) {
+        return RunSystemBenchmark(config, seconds, *repeats, r, error);
+      },
+      PrintSystem);
+  system->add_option("--repeats", *repeats, "rounds of all the runs; the figures are medians")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 }  // namespace lsnav::cli

@@ -3,11 +3,10 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "cli/child_process.h"
 #include "cli/distributed_training.h"
@@ -17,15 +16,25 @@
 namespace lsnav::cli {
 namespace {
 
+constexpr int kHeadlineActors = 2;  // the default launch
+
 double SelfCpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return CpuSeconds(usage);
 }
 
+// One configuration's figures over the repeats; each field is reported as its median.
+struct Samples {
+  std::vector<double> env_steps, steady_env_steps, sequences, updates, learner_cpu, actors_cpu;
+  std::vector<std::vector<double>> per_actor_cpu;  // [repeat][actor]
+};
+
+double Median(const std::vector<double>& values) { return common::Quantile(values, 0.5); }
+
 }  // namespace
 
-bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* r,
+bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int repeats, proto::SystemBenchmark* r,
                         std::string* error) {
   const std::string scratch = (std::filesystem::temp_directory_path() / ("lsnav-bench-" + std::to_string(getpid()))).string();
   const std::atomic<bool> never{false};
@@ -33,50 +42,92 @@ bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, prot
   budget.minutes = seconds / 60.0;
   r->set_map(config.simulator().map());
   r->set_seconds_per_run(seconds);
+  r->set_repeats(repeats);
   r->set_transport(proto::TransportKind_Name(config.transport().kind()));
 
-  const double cpu_before = SelfCpuSeconds();
-  const auto start = std::chrono::steady_clock::now();
-  proto::TrainingSummary inprocess;
-  if (!RunInProcessTraining(config, budget, scratch + "/inprocess", never, &inprocess, error)) return false;
-  const double inprocess_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r->set_inprocess_env_steps_per_s(inprocess.env_steps_per_s());
-  r->set_inprocess_sequences_per_s(inprocess.sequences_per_s());
-  r->set_inprocess_updates_per_s(inprocess.updates_per_s());
-  r->set_inprocess_cpu_cores((SelfCpuSeconds() - cpu_before) / inprocess_wall);
+  const std::vector<int> actor_counts = {1, 2, 4};
+  Samples inprocess;
+  std::vector<Samples> distributed(actor_counts.size());
+  std::vector<double> latencies, ratios, whole_run_ratios;
+  // Repeats interleave the configurations, so that a slow spell of this shared machine
+  // lands on all of them rather than on one.
+  for (int repeat = 0; repeat < repeats; ++repeat) {
+    const std::string dir = scratch + "/" + std::to_string(repeat);
+    const double cpu_before = SelfCpuSeconds();
+    const auto start = std::chrono::steady_clock::now();
+    proto::TrainingSummary local;
+    if (!RunInProcessTraining(config, budget, dir + "/inprocess", never, &local, error)) return false;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    inprocess.env_steps.push_back(local.env_steps_per_s());
+    inprocess.steady_env_steps.push_back(local.steady_env_steps_per_s());
+    inprocess.sequences.push_back(local.sequences_per_s());
+    inprocess.updates.push_back(local.updates_per_s());
+    inprocess.learner_cpu.push_back((SelfCpuSeconds() - cpu_before) / wall);
 
-  for (int actors : {1, 2, 4}) {
-    DistributedTrainingOptions options;
-    options.actors = actors;
-    options.budget = budget;
-    options.out_dir = scratch + "/actors_" + std::to_string(actors);
-    options.learner_log_to_file = true;
-    DistributedTrainingResult run;
-    if (!RunDistributedTraining(config, options, never, &run, error)) return false;
+    for (size_t k = 0; k < actor_counts.size(); ++k) {
+      DistributedTrainingOptions options;
+      options.actors = actor_counts[k];
+      options.budget = budget;
+      options.out_dir = dir + "/actors_" + std::to_string(actor_counts[k]);
+      options.learner_log_to_file = true;
+      DistributedTrainingResult run;
+      if (!RunDistributedTraining(config, options, never, &run, error)) return false;
+      Samples& s = distributed[k];
+      s.env_steps.push_back(run.summary.env_steps_per_s());
+      s.steady_env_steps.push_back(run.summary.steady_env_steps_per_s());
+      s.sequences.push_back(run.summary.sequences_per_s());
+      s.updates.push_back(run.summary.updates_per_s());
+      s.learner_cpu.push_back(run.learner_cpu_seconds / run.train_seconds);
+      double actor_cpu = 0;
+      s.per_actor_cpu.emplace_back();
+      for (double c : run.actor_cpu_seconds) {
+        actor_cpu += c;
+        s.per_actor_cpu.back().push_back(c / run.train_seconds);
+      }
+      s.actors_cpu.push_back(actor_cpu / run.train_seconds);
+      if (actor_counts[k] != kHeadlineActors) continue;
+      for (const auto& status : run.actors) {
+        latencies.insert(latencies.end(), status.weights_latency_ms().begin(), status.weights_latency_ms().end());
+      }
+      ratios.push_back(s.steady_env_steps.back() / inprocess.steady_env_steps.back());
+      whole_run_ratios.push_back(s.env_steps.back() / inprocess.env_steps.back());
+    }
+  }
+
+  r->set_inprocess_env_steps_per_s(Median(inprocess.env_steps));
+  r->set_inprocess_steady_env_steps_per_s(Median(inprocess.steady_env_steps));
+  r->set_inprocess_sequences_per_s(Median(inprocess.sequences));
+  r->set_inprocess_updates_per_s(Median(inprocess.updates));
+  r->set_inprocess_cpu_cores(Median(inprocess.learner_cpu));
+  for (size_t k = 0; k < actor_counts.size(); ++k) {
+    const Samples& s = distributed[k];
     proto::SystemScalingPoint* point = r->add_scaling();
-    point->set_actors(actors);
-    point->set_env_steps_per_s(run.summary.env_steps_per_s());
-    point->set_sequences_per_s(run.summary.sequences_per_s());
-    point->set_updates_per_s(run.summary.updates_per_s());
-    point->set_learner_cpu_cores(run.learner_cpu_seconds / run.train_seconds);
-    double actor_cpu = 0;
-    for (double c : run.actor_cpu_seconds) actor_cpu += c;
-    point->set_actors_cpu_cores(actor_cpu / run.train_seconds);
-    if (actors != 2) continue;  // the default launch is the headline
-    r->set_actors(actors);
+    point->set_actors(actor_counts[k]);
+    point->set_env_steps_per_s(Median(s.env_steps));
+    point->set_steady_env_steps_per_s(Median(s.steady_env_steps));
+    point->set_sequences_per_s(Median(s.sequences));
+    point->set_updates_per_s(Median(s.updates));
+    point->set_learner_cpu_cores(Median(s.learner_cpu));
+    point->set_actors_cpu_cores(Median(s.actors_cpu));
+    if (actor_counts[k] != kHeadlineActors) continue;
+    r->set_actors(kHeadlineActors);
     r->set_env_steps_per_s(point->env_steps_per_s());
+    r->set_steady_env_steps_per_s(point->steady_env_steps_per_s());
     r->set_sequences_per_s(point->sequences_per_s());
     r->set_updates_per_s(point->updates_per_s());
     r->set_learner_cpu_cores(point->learner_cpu_cores());
-    for (double c : run.actor_cpu_seconds) r->add_actor_cpu_cores(c / run.train_seconds);
-    std::vector<double> latencies;
-    for (const auto& status : run.actors) latencies.insert(latencies.end(), status.weights_latency_ms().begin(),
-                                                           status.weights_latency_ms().end());
-    r->set_weights_latency_p50_ms(common::Quantile(latencies, 0.5));
-    r->set_weights_latency_p99_ms(common::Quantile(latencies, 0.99));
-    r->set_weights_latency_samples(static_cast<int>(latencies.size()));
+    for (int a = 0; a < kHeadlineActors; ++a) {
+      std::vector<double> cpu;
+      for (const auto& repeat : s.per_actor_cpu) cpu.push_back(repeat[a]);
+      r->add_actor_cpu_cores(Median(cpu));
+    }
   }
-  r->set_dds_over_inprocess(r->env_steps_per_s() / r->inprocess_env_steps_per_s());
+  r->set_weights_latency_p50_ms(common::Quantile(latencies, 0.5));
+  r->set_weights_latency_p99_ms(common::Quantile(latencies, 0.99));
+  r->set_weights_latency_samples(static_cast<int>(latencies.size()));
+  for (double ratio : ratios) r->add_dds_over_inprocess_per_repeat(ratio);
+  r->set_dds_over_inprocess(Median(ratios));
+  r->set_dds_over_inprocess_whole_run(Median(whole_run_ratios));
   std::error_code ec;
   std::filesystem::remove_all(scratch, ec);
   return true;

@@ -8,8 +8,9 @@
 namespace lsnav::cli {
 
 // Runs `lsnav train --inprocess`, then the learner with 1, 2 and 4 actor processes, each
-// for `seconds`, one after another on this machine, in scratch run directories.
-bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* result,
-                        std::string* error);
+// for `seconds`, one after another on this machine, in scratch run directories; `repeats`
+// times over, reporting medians.
+bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int repeats,
+                        proto::SystemBenchmark* result, std::string* error);
 
 }  // namespace lsnav::cli

@@ -185,6 +185,10 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   l.WriteStatus();
   if (!l.run->Finish(summary, error)) return false;
   CopyCounts(l.sequences->received(), summary->mutable_sequences_received());
+  for (const auto& [key, count] : l.sequences->received_by_session()) {
+    (*summary->mutable_sequences_received_by_session())[std::to_string(key.first) + "/" + std::to_string(key.second)] =
+        count;
+  }
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
   CopyCounts(l.StatsRejections(), summary->mutable_episode_stats_rejected());
   CopyCounts(common::DdsDrops::Counts(), summary->mutable_dds_dropped());

@@ -63,6 +63,7 @@ struct TrainingRun::State {
   std::atomic<int64_t> skipped_updates{0};
   std::atomic<int64_t> weights_withheld{0};
   int64_t resumed_from = 0;
+  std::atomic<double> first_update_seconds{-1};  // this session's, on Seconds()' clock
   double clock_offset = 0;  // a resumed run's clock continues from its last record
   Clock::time_point start = Clock::now();
 
@@ -164,6 +165,7 @@ void TrainingRun::Train() {
     for (const auto& sampled : batch) keys.push_back(sampled.key);
     s_->replay.UpdatePriorities(keys, priorities);
     s_->updates = s_->trainer.updates();
+    if (s_->first_update_seconds < 0) s_->first_update_seconds = s_->Seconds();
     const bool finite = s_->trainer.updates() % learner.publish_weights_every() != 0 || Broadcast();
     if (finite && std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= learner.checkpoint_period_s()) {
       std::string error;
@@ -240,7 +242,8 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   // The rates come from the written records, not the in-memory window.
   std::ifstream records(s_->out_dir + "/episodes.jsonl");
   OutcomeWindow last;
-  int64_t episodes = 0, episode_steps = 0;
+  const double first_update = s_->first_update_seconds;
+  int64_t episodes = 0, episode_steps = 0, steady_steps = 0;
   double best = 0, seconds_to_90 = -1;
   std::string map;
   for (std::string line; std::getline(records, line);) {
@@ -249,6 +252,7 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
     last.Add(record.outcome());
     ++episodes;
     episode_steps += record.steps();
+    if (first_update >= 0 && record.wall_seconds() >= first_update) steady_steps += record.steps();
     map = record.map();
     if (!last.Full()) continue;
     best = std::max(best, last.Rate(proto::SUCCESS));
@@ -266,6 +270,12 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   summary->set_wall_seconds(wall);
   summary->set_env_steps_per_s(episode_steps / wall);
   summary->set_updates_per_s((s_->trainer.updates() - s_->resumed_from) / (wall - s_->clock_offset));
+  if (first_update >= 0 && wall > first_update) {
+    const double training = wall - first_update;
+    summary->set_training_seconds(training);
+    summary->set_steady_env_steps_per_s(steady_steps / training);
+    summary->set_steady_updates_per_s((s_->trainer.updates() - s_->resumed_from - 1) / training);
+  }
   summary->set_seconds_to_90_percent(seconds_to_90);
   summary->set_best_success_rate_last_100(best);
   summary->set_weights_version_final(s_->weights_version);

@@ -147,7 +147,11 @@ TEST_F(Distributed, TrainRunsALearnerAndTwoActorsAndEverySequenceSentIsReceived)
     EXPECT_GT(summary.actor_weights_versions().at(id), 0u) << "actor " << id;
     const proto::ActorStatus actor = ActorStatus(std::stoi(id));
     EXPECT_GE(actor.weights_applied(), 3) << "the weights version did not rise at actor " << id;
+    const std::string session = id + "/" + std::to_string(actor.session());
+    ASSERT_TRUE(summary.sequences_received_by_session().count(session)) << session;
+    EXPECT_EQ(summary.sequences_received_by_session().at(session), actor.sequences_sent()) << session;
   }
+  EXPECT_EQ(summary.sequences_received_by_session_size(), 2);
   EXPECT_EQ(summary.sequences_rejected_size(), 0);
   EXPECT_GT(summary.weights_version_final(), 0u);
   EXPECT_GT(summary.episodes(), 0);
@@ -458,7 +462,7 @@ TEST_F(Distributed, AnActorWithoutALearnerGivesUpWithOneClearLine) {
 }
 
 TEST_F(Distributed, BenchSystemReportsThroughputLatencyAndScaling) {
-  std::string command = std::string(LSNAV_BIN) + " bench system --config configs/paper.textproto --seconds 5 --json";
+  std::string command = std::string(LSNAV_BIN) + " bench system --config configs/paper.textproto --seconds 5 --repeats 1 --json";
   for (const auto& a : Overrides(experiment_)) command += " " + a;
   const ProcessResult result = Execute(command);
   ASSERT_EQ(result.exit_code, 0) << result.out;
@@ -470,9 +474,14 @@ TEST_F(Distributed, BenchSystemReportsThroughputLatencyAndScaling) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(bench.scaling(i).actors(), std::vector<int>({1, 2, 4})[i]);
     EXPECT_GT(bench.scaling(i).env_steps_per_s(), 0);
+    EXPECT_GT(bench.scaling(i).steady_env_steps_per_s(), 0);
   }
   EXPECT_GT(bench.inprocess_env_steps_per_s(), 0);
-  EXPECT_NEAR(bench.dds_over_inprocess(), bench.env_steps_per_s() / bench.inprocess_env_steps_per_s(), 1e-9);
+  ASSERT_EQ(bench.dds_over_inprocess_per_repeat_size(), 1);
+  EXPECT_NEAR(bench.dds_over_inprocess(), bench.steady_env_steps_per_s() / bench.inprocess_steady_env_steps_per_s(),
+              1e-9);
+  EXPECT_NEAR(bench.dds_over_inprocess_whole_run(), bench.env_steps_per_s() / bench.inprocess_env_steps_per_s(),
+              1e-9);
   EXPECT_GT(bench.weights_latency_samples(), 0);
   EXPECT_GT(bench.weights_latency_p50_ms(), 0);
   EXPECT_GE(bench.weights_latency_p99_ms(), bench.weights_latency_p50_ms());

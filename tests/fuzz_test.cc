@@ -170,7 +170,9 @@ TEST(Fuzz, MutatedCheckpointsAndTrajectoriesFailInOneLine) {
         mutated = Mutate(mutated, &rng);
     }
     WriteFile(mutated_path, mutated);
-    if (!trainer.Load(mutated_path, &error)) ASSERT_TRUE(OneLine(error)) << "mutation " << i << ": " << error;
+    if (!trainer.Load(mutated_path, &error)) {
+      ASSERT_TRUE(OneLine(error)) << "mutation " << i << ": " << error;
+    }
   }
   // A trajectory file, as `lsnav rollout --trajectories` writes it.
   const auto map = actors::env::NavMap::Load("open_room", config, &error);

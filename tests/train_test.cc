@@ -34,11 +34,19 @@ TEST(TrainInProcess, WritesARunDirectory) {
   // Recount the last 100 episodes' successes from the records.
   std::ifstream records(out + "/episodes.jsonl");
   std::vector<int> outcomes;
+  // The steady rate counts the steps of the episodes recorded from the first update on.
+  ASSERT_GT(summary.training_seconds(), 0);
+  ASSERT_LT(summary.training_seconds(), summary.wall_seconds());
+  const double first_update = summary.wall_seconds() - summary.training_seconds();
+  int64_t steady_steps = 0;
   for (std::string line; std::getline(records, line);) {
     lsnav::proto::EpisodeRecord record;
     ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(line, &record).ok()) << line;
     outcomes.push_back(record.outcome());
+    if (record.wall_seconds() >= first_update) steady_steps += record.steps();
   }
+  EXPECT_NEAR(summary.steady_env_steps_per_s() * summary.training_seconds(), steady_steps, 1e-6 * steady_steps);
+  EXPECT_NEAR(summary.steady_updates_per_s() * summary.training_seconds(), summary.updates() - 1, 1e-6);
   ASSERT_EQ(static_cast<int64_t>(outcomes.size()), summary.episodes());
   const size_t from = outcomes.size() > 100 ? outcomes.size() - 100 : 0;
   int successes = 0;

@@ -28,12 +28,17 @@ class SessionTracker {
   bool Vouches(uint32_t actor_id, uint64_t session, uint64_t participant) const;
   size_t sessions() const { return sessions_.size(); }
 
- private:
+  // Samples taken from each remembered (actor id, session): what "sent == received" is
+  // judged on for an actor that was restarted (its id then spans several sessions).
   using Key = std::pair<uint32_t, uint64_t>;
+  std::map<Key, int64_t> Taken() const;
+
+ private:
   struct Entry {
     uint64_t writer = 0;
     uint64_t participant = 0;
     uint64_t last = 0;
+    int64_t taken = 0;
     std::list<Key>::iterator age;
   };
   const uint64_t max_jump_;

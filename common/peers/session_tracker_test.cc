@@ -41,6 +41,18 @@ TEST(SessionTracker, InventedSessionsAreBoundedOldestFirst) {
   EXPECT_STREQ(tracker.Check(0, 1, 1, 1 * 100, 102), "duplicate_or_out_of_order");
 }
 
+TEST(SessionTracker, CountsWhatEachSessionHadTakenAndNothingRefused) {
+  SessionTracker tracker(100, 16);
+  for (uint64_t n = 1; n <= 5; ++n) ASSERT_EQ(tracker.Check(3, 1, 30, 300, n), nullptr);
+  EXPECT_NE(tracker.Check(3, 1, 30, 300, 5), nullptr);    // a duplicate
+  EXPECT_NE(tracker.Check(3, 1, 66, 300, 6), nullptr);    // another writer
+  ASSERT_EQ(tracker.Check(3, 2, 31, 300, 40), nullptr);  // the same actor, restarted
+  const auto taken = tracker.Taken();
+  ASSERT_EQ(taken.size(), 2u);
+  EXPECT_EQ(taken.at({3, 1}), 5);
+  EXPECT_EQ(taken.at({3, 2}), 1);
+}
+
 TEST(SessionTracker, OnlyTheSessionsOwnParticipantIsVouchedFor) {
   SessionTracker tracker(100, 16);
   EXPECT_FALSE(tracker.Vouches(0, 5, 500));  // nothing sent yet

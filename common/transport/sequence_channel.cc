@@ -327,4 +327,9 @@ std::map<uint32_t, int64_t> SequenceSubscriber::received() const {
   return impl_->received;
 }
 
+std::map<std::pair<uint32_t, uint64_t>, int64_t> SequenceSubscriber::received_by_session() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->sessions.Taken();
+}
+
 }  // namespace lsnav::common

@@ -70,6 +70,8 @@ class SequenceSubscriber {
   const Rejections& rejections() const;
   // Accepted sequences per actor id.
   std::map<uint32_t, int64_t> received() const;
+  // Accepted sequences per (actor id, session), for the sessions still remembered.
+  std::map<std::pair<uint32_t, uint64_t>, int64_t> received_by_session() const;
   // Whether this actor session has had a sequence taken from DDS participant
   // `participant` (EpisodeOrigin::participant). Thread-safe.
   bool Vouches(uint32_t actor_id, uint64_t session, uint64_t participant) const;
