@@ -36,7 +36,7 @@ lsnav_add_test(slam_test
   SOURCES slam/occupancy_grid_test.cc slam/point_to_line_test.cc slam/pose_covariance_test.cc
           slam/scan_matcher_test.cc slam/lost_detector_test.cc slam/drift_label_test.cc
           slam/detection_metrics_test.cc slam/degenerate_remap_test.cc
-  LIBS lsnav_slam)
+  LIBS lsnav_slam LABELS sanitize)
 
 # The navigation task: eq. 8 rewards, outcomes, observations from the estimated pose.
 add_library(lsnav_env STATIC
@@ -51,7 +51,7 @@ add_library(lsnav_env STATIC
   env/rollout.cc)
 target_link_libraries(lsnav_env PUBLIC lsnav_slam lsnav_sim lsnav_common)
 
-lsnav_add_test(env_test SOURCES env/nav_env_test.cc env/nav_map_test.cc LIBS lsnav_env)
+lsnav_add_test(env_test SOURCES env/nav_env_test.cc env/nav_map_test.cc LIBS lsnav_env LABELS sanitize)
 
 # The actor side of training: the Eigen policy stepping environments into sequences.
 add_library(lsnav_actor STATIC
@@ -62,13 +62,13 @@ add_library(lsnav_actor STATIC
   actor/sequence_backlog.cc)
 target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common PRIVATE lsnav_transport)
 
-lsnav_add_test(actor_test SOURCES actor/sequence_backlog_test.cc LIBS lsnav_actor)
+lsnav_add_test(actor_test SOURCES actor/sequence_backlog_test.cc LIBS lsnav_actor LABELS sanitize)
 
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc
           sim/pose_sampler_test.cc sim/ray_caster_test.cc sim/svg_renderer_test.cc
           sim/trajectory_file_test.cc sim/world_test.cc
-  LIBS lsnav_sim)
+  LIBS lsnav_sim LABELS sanitize)
 
 add_executable(lsnav-actor actor_main.cc)
 target_link_libraries(lsnav-actor PRIVATE lsnav_actor lsnav_common)

@@ -31,4 +31,4 @@ target_include_directories(lsnav_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_options(lsnav_dds_types PRIVATE -w)  # generated code
 target_link_libraries(lsnav_dds_types PUBLIC fastrtps fastcdr)
 
-lsnav_add_test(idl_test SOURCES dds_types_test.cc LIBS lsnav_dds_types lsnav_proto)
+lsnav_add_test(idl_test SOURCES dds_types_test.cc LIBS lsnav_dds_types lsnav_proto LABELS sanitize)

@@ -15,7 +15,7 @@ target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE lsnav_transport 
 
 lsnav_add_test(learner_test
   SOURCES n_step_test.cc q_network_test.cc replay/recurrent_replay_test.cc trainer_test.cc
-  LIBS lsnav_learner ${TORCH_LIBRARIES})
+  LIBS lsnav_learner ${TORCH_LIBRARIES} LABELS sanitize)
 
 add_executable(lsnav-learner learner_main.cc)
 target_link_libraries(lsnav-learner PRIVATE lsnav_learner lsnav_common)

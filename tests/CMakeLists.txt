@@ -12,13 +12,18 @@ lsnav_add_test(cli_test SOURCES cli_test.cc health_test.cc locdemo_test.cc rende
 target_compile_definitions(cli_test PRIVATE ${lsnav_bins})
 add_dependencies(cli_test lsnav lsnav-actor lsnav-learner)
 
-# The sanitizer run's canary (scripts/sanitize.sh runs it and expects ASan's report).
-add_executable(asan_canary canary/asan_canary.cc)
-# UBSan's object-size check would report the read first; the canary is AddressSanitizer's.
-target_compile_options(asan_canary PRIVATE -fno-sanitize=undefined)
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  # The canary: a planted out-of-bounds read that must be reported, or the sanitizer is off.
+  add_executable(asan_canary canary/asan_canary.cc)
+  # UBSan's object-size check would report the read first; the canary is AddressSanitizer's.
+  target_compile_options(asan_canary PRIVATE -fno-sanitize=undefined)
+  add_test(NAME asan_canary_is_caught COMMAND asan_canary)
+  set_tests_properties(asan_canary_is_caught PROPERTIES PASS_REGULAR_EXPRESSION "heap-buffer-overflow"
+                       LABELS sanitize)
+endif()
 
 # Deterministic mutations of every loader and sample check (the hostile-input issue).
-lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES})
+lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES} LABELS sanitize)
 
 # The install script is idempotent: after the build it finds everything installed.
 add_test(NAME install_deps_is_idempotent COMMAND ${PROJECT_SOURCE_DIR}/scripts/install-deps.sh)
@@ -39,6 +44,12 @@ target_compile_definitions(distributed_test PRIVATE ${lsnav_bins})
 add_dependencies(distributed_test lsnav lsnav-actor lsnav-learner)
 gtest_discover_tests(distributed_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  # The hostile peer against the sanitized executables, in the sanitizer run's subset.
+  add_test(NAME hostile_peer_sanitized COMMAND distributed_test --gtest_filter=*AHostilePeer*
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(hostile_peer_sanitized PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS sanitize)
+endif()
 
 # The compose file is valid (no Docker engine runs here; this is what can be checked).
 add_test(NAME compose_file_is_valid COMMAND docker-compose -f deploy/docker-compose.yml config -q

@@ -27,6 +27,7 @@
 #include "lsnav/proto/episode.pb.h"
 #include "tests/run_process.h"
 #include "tests/temp_path.h"
+#include "tests/time_scale.h"
 
 namespace lsnav::tests {
 namespace {
@@ -323,7 +324,7 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
                                    "--minutes", "1.2", "--out", dir_};
   for (const auto& a : Overrides(experiment_)) args.push_back(a);
   ChildProcess* train = Spawn("train", args, "train.log");
-  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().updates() > 50; }, 60)) << Log("train.log");
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().updates() > 50; }, 60 * TimeScale())) << Log("train.log");
   const std::string launch = Log("train.log");
   const size_t pid_at = launch.find("learner (pid ");
   ASSERT_NE(pid_at, std::string::npos) << launch;
@@ -338,7 +339,8 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
   // In the run's partition (an outsider can read its id from the weights).
   auto hostile = common::HostilePeer::Create(transport, experiment, &error);
   ASSERT_NE(hostile, nullptr) << error;
-  ASSERT_TRUE(common::WaitFor([&] { return hostile->LearnerSession() != 0 && !hostile->ActorSessions().empty(); }, 20))
+  ASSERT_TRUE(common::WaitFor([&] { return hostile->LearnerSession() != 0 && !hostile->ActorSessions().empty(); },
+                              20 * TimeScale()))
       << "learner session " << hostile->LearnerSession() << ", actor sessions " << hostile->ActorSessions().size();
   const uint64_t learner_session = hostile->LearnerSession();
   const common::HostilePeer::ActorSession victim = hostile->ActorSessions().front();
@@ -412,14 +414,15 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
   const int64_t sent = ActorStatus(0).sequences_sent();
   const int64_t updates = LearnerStatus().updates();
   ASSERT_TRUE(common::WaitFor(
-      [&] { return ActorStatus(0).sequences_sent() > sent + 200 && LearnerStatus().updates() > updates + 100; }, 30))
+      [&] { return ActorStatus(0).sequences_sent() > sent + 200 && LearnerStatus().updates() > updates + 100; },
+      30 * TimeScale()))
       << Log("train.log");
   const int64_t rss_after = RssKb(learner_pid);
   std::printf("learner RSS %ld kB before the 50 MB samples, %ld kB after\n", static_cast<long>(rss_before),
               static_cast<long>(rss_after));
   EXPECT_LT(rss_after - rss_before, 100 * 1024);
 
-  ASSERT_TRUE(train->WaitFor(120)) << Log("train.log");
+  ASSERT_TRUE(train->WaitFor(120 * TimeScale())) << Log("train.log");
   EXPECT_TRUE(train->exited_cleanly()) << train->DescribeExit() << "\n" << Log("train.log");
   proto::TrainingSummary summary;
   ASSERT_TRUE(common::ReadJsonFile(dir_ + "/summary.json", &summary)) << Log("train.log");

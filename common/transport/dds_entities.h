@@ -3,6 +3,7 @@
 // Internal to common/transport: the Fast DDS objects a DdsParticipant owns.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -51,14 +52,16 @@ eprosima::fastdds::dds::Topic* FindOrCreateTopic(eprosima::fastdds::dds::DomainP
 }
 
 // A writer of PubSubType on topic `name`, with the publisher's default QoS as changed by
-// `set_qos` (so XML profiles still apply to what the channel leaves alone). nullptr on failure.
+// `set_qos` (so XML profiles still apply to what the channel leaves alone), and an
+// optional listener. nullptr on failure.
 template <typename PubSubType, typename SetQos>
-eprosima::fastdds::dds::DataWriter* CreateWriter(DdsParticipant::Entities& e, const char* name, SetQos set_qos) {
+eprosima::fastdds::dds::DataWriter* CreateWriter(DdsParticipant::Entities& e, const char* name, SetQos set_qos,
+                                                 eprosima::fastdds::dds::DataWriterListener* listener = nullptr) {
   eprosima::fastdds::dds::Topic* topic = FindOrCreateTopic<PubSubType>(e.participant, name);
   if (topic == nullptr) return nullptr;
   eprosima::fastdds::dds::DataWriterQos qos = e.publisher->get_default_datawriter_qos();
   set_qos(&qos);
-  return e.publisher->create_datawriter(topic, qos);
+  return e.publisher->create_datawriter(topic, qos, listener);
 }
 
 // The same for a reader, with an optional listener. Its payloads are preallocated at the
@@ -91,10 +94,13 @@ inline uint64_t WriterId(const eprosima::fastdds::dds::InstanceHandle_t& publica
 }
 inline uint64_t WriterId(const eprosima::fastdds::dds::SampleInfo& info) { return WriterId(info.publication_handle); }
 
-// The same for the writer's participant (the GUID's 12-byte prefix): one process's
-// writers of different topics share it.
+// The same for an endpoint's participant (the GUID's 12-byte prefix): one process's
+// writers and readers of different topics share it.
+inline uint64_t ParticipantId(const eprosima::fastdds::dds::InstanceHandle_t& endpoint) {
+  return HashGuid(endpoint, 12);
+}
 inline uint64_t ParticipantId(const eprosima::fastdds::dds::SampleInfo& info) {
-  return HashGuid(info.publication_handle, 12);
+  return ParticipantId(info.publication_handle);
 }
 
 // RELIABLE + KEEP_ALL bounded to `max_samples`: a full history makes write() block (and

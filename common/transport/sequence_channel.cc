@@ -61,7 +61,22 @@ void NewestProgress(Qos* qos) {
 
 }  // namespace
 
-struct SequencePublisher::Impl : public dds::DataReaderListener {
+struct SequencePublisher::Impl : public dds::DataReaderListener, public dds::DataWriterListener {
+  // Which participants' readers the sequence writer reaches: credit is only worth using
+  // once the followed learner's own reader is among them (any other peer's reader, a
+  // silent one say, reaches nobody who reports progress).
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
+    const uint64_t participant = ParticipantId(status.last_subscription_handle);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (status.current_count_change > 0) {
+      ++readers_of[participant];
+    } else if (status.current_count_change < 0 && --readers_of[participant] <= 0) {
+      readers_of.erase(participant);
+    }
+  }
+
+  bool LearnerReaderMatched() const { return readers_of.count(learner_participant) > 0; }  // under mutex
+
   // Picks this session's count out of the learner's report.
   void on_data_available(dds::DataReader* reader) override {
     lsnav::dds::IngestProgress p;
@@ -80,8 +95,11 @@ struct SequencePublisher::Impl : public dds::DataReaderListener {
       std::lock_guard<std::mutex> lock(mutex);
       const uint64_t before = ledger.learner_session();
       switch (ledger.OnProgress(p.learner_session(), WriterId(info), taken, Clock::now())) {
-        case CreditLedger::Report::kAccepted: break;
+        case CreditLedger::Report::kAccepted:
+          learner_participant = ParticipantId(info);
+          break;
         case CreditLedger::Report::kSwitched:
+          learner_participant = ParticipantId(info);
           spdlog::info("sequences: following learner session {:016x}{}", p.learner_session(),
                        before == 0 ? "" : fmt::format(" (was {:016x}, silent)", before));
           break;
@@ -99,8 +117,10 @@ struct SequencePublisher::Impl : public dds::DataReaderListener {
   uint32_t actor_id = 0;
   uint64_t session = 0;
   Rejections rejections{"ingest_progress"};
-  mutable std::mutex mutex;
+  mutable std::mutex mutex;  // guards the ledger and the matching below
   CreditLedger ledger;
+  uint64_t learner_participant = 0;             // the followed learner's
+  std::map<uint64_t, int> readers_of;           // matched sequence readers by participant
 
   explicit Impl(int max_in_flight) : ledger(max_in_flight, kLearnerSilence) {}
 };
@@ -109,6 +129,7 @@ SequencePublisher::SequencePublisher(std::unique_ptr<Impl> impl) : impl_(std::mo
 
 SequencePublisher::~SequencePublisher() {
   if (impl_ && impl_->progress) impl_->progress->set_listener(nullptr);
+  if (impl_ && impl_->writer) impl_->writer->set_listener(nullptr);
 }
 
 std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* participant, const SequenceShape& shape,
@@ -124,9 +145,9 @@ std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* par
   // twice that never drops anything the learner still needs. KEEP_LAST, not KEEP_ALL: a
   // matched reader that never acknowledges (a stalled or hostile peer) would otherwise
   // fill the history and block every write (measured: 12 s frozen).
-  impl->writer = CreateWriter<SequenceType>(e, kTopic, [max_in_flight](dds::DataWriterQos* qos) {
-    ReliableKeepLast(qos, 2 * std::max(max_in_flight, 1));
-  });
+  impl->writer = CreateWriter<SequenceType>(
+      e, kTopic, [max_in_flight](dds::DataWriterQos* qos) { ReliableKeepLast(qos, 2 * std::max(max_in_flight, 1)); },
+      impl.get());
   impl->progress = CreateReader<ProgressType>(e, kProgressTopic, NewestProgress<dds::DataReaderQos>, impl.get());
   if (impl->writer == nullptr || impl->progress == nullptr) {
     *error = "transport: cannot create the sequence writer";
@@ -137,11 +158,10 @@ std::unique_ptr<SequencePublisher> SequencePublisher::Create(DdsParticipant* par
 
 bool SequencePublisher::HasCredit() const {
   // Progress can arrive before this writer has matched the learner's reader (endpoints
-  // match one by one); a sequence written then would reach nobody and its credit never
-  // come back (measured: a stalled actor in 3 runs of 8).
-  if (matched() == 0) return false;
+  // match one by one); a sequence written then would not reach the learner and its credit
+  // never come back (measured: a stalled actor in 3 runs of 8).
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->ledger.HasCredit();
+  return impl_->LearnerReaderMatched() && impl_->ledger.HasCredit();
 }
 
 uint64_t SequencePublisher::taken() const {
@@ -150,9 +170,8 @@ uint64_t SequencePublisher::taken() const {
 }
 
 bool SequencePublisher::LearnerPresent() const {
-  if (matched() == 0) return false;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->ledger.LearnerPresent(Clock::now());
+  return impl_->LearnerReaderMatched() && impl_->ledger.LearnerPresent(Clock::now());
 }
 
 const Rejections& SequencePublisher::rejections() const { return impl_->rejections; }

@@ -183,6 +183,39 @@ TEST(SequenceChannel, MalformedSequencesAreCountedByReason) {
 
 // What Fast DDS drops before the channel sees it (findings 3 and 9 of the hostile-input
 // issue): counted, and never blocking the stream for the honest actor.
+// Finding 7: a peer's reliable reader that never reads cannot stop the actor, and only
+// the followed learner's own reader makes credit worth using: once the learner is gone,
+// a sequence written to the other readers would reach nobody who reports progress.
+TEST(SequenceChannel, ASilentReaderNeitherStallsTheActorNorStandsInForTheLearner) {
+  std::string error;
+  auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
+  auto publisher = SequencePublisher::Create(actor.get(), kShape, 4, 8, &error);
+  auto silent = HostilePeer::Create(ShmOnly(), kExperiment, &error);
+  ASSERT_NE(publisher, nullptr) << error;
+  ASSERT_NE(silent, nullptr) << error;
+  ASSERT_TRUE(silent->AddSilentSequenceReader());
+  const int silent_readers = 2;  // the silent one and the peer's overhearing one
+  ASSERT_TRUE(WaitFor([&] { return publisher->matched() == silent_readers; }));
+  auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
+  auto subscriber = SequenceSubscriber::Create(learner.get(), kShape, &error);
+  ASSERT_NE(subscriber, nullptr) << error;
+  {
+    Drain drain(subscriber.get());
+    for (int i = 1; i <= 100; ++i) {  // 12 times the credit window and the writer's history
+      ASSERT_TRUE(WaitFor([&] { return publisher->HasCredit(); })) << "sequence " << i;
+      ASSERT_TRUE(publisher->Publish(Valid(static_cast<float>(i))));
+    }
+    ASSERT_TRUE(WaitFor([&] { return drain.count() == 100; }));
+    ASSERT_TRUE(WaitFor([&] { return publisher->taken() == 100u; }));
+  }
+  ASSERT_TRUE(publisher->HasCredit());
+  subscriber.reset();
+  learner.reset();
+  ASSERT_TRUE(WaitFor([&] { return publisher->matched() == silent_readers; }));
+  EXPECT_FALSE(publisher->HasCredit()) << "the silent peer's readers stood in for the learner's";
+  EXPECT_FALSE(publisher->LearnerPresent());
+}
+
 TEST(SequenceChannel, OversizeAndMalformedSamplesAreCountedAndTheStreamGoesOn) {
   std::string error;
   auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
