@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The whole test run, as the README gives it and .ci/run runs it: install the
+# dependencies (if missing), build into build/ and run every CTest, then the sanitizer
+# run (scripts/sanitize.sh: build-asan/, CTest label `sanitize`). Either failing fails it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh
+ctest --test-dir build --output-on-failure -j"$(nproc)"
+./scripts/sanitize.sh
