@@ -12,6 +12,12 @@ endif()
 set(CMAKE_CXX_FLAGS_SANITIZE
     "-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+# Debian's Fast DDS 2.9 (built with statistics) deletes each DataWriter's
+# StatisticsWriterImpl through its RTPSWriter base: ASan's new-delete-type-mismatch fires
+# inside libfastrtps.so, allocation and deletion both, whenever a writer is deleted. ASan
+# cannot suppress one check by library, so tests that create DDS writers run without that
+# check alone (the others have it, and -Wdelete-non-virtual-dtor guards our own code).
+set(LSNAV_FASTDDS_ASAN_ENV "ASAN_OPTIONS=string_append::new_delete_type_mismatch=0")
 add_compile_options(-Wall -Wextra)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -28,13 +34,17 @@ enable_testing()
 include(GoogleTest)
 
 # Registers one GoogleTest executable per module with CTest. Label `sanitize`: the subset
-# scripts/sanitize.sh runs under the sanitizers.
+# scripts/sanitize.sh runs under the sanitizers; FASTDDS: it creates DDS writers.
 function(lsnav_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "FASTDDS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  set(environment "")
+  if(ARG_FASTDDS)
+    set(environment ${LSNAV_FASTDDS_ASAN_ENV})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${ARG_LABELS}")
+                       PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT_MODIFICATION "${environment}")
 endfunction()
 
 add_subdirectory(idl)

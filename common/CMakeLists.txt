@@ -41,7 +41,7 @@ target_link_libraries(lsnav_transport_testing PUBLIC lsnav_transport PRIVATE lsn
 lsnav_add_test(transport_test
   SOURCES transport/episode_stats_channel_test.cc transport/sequence_channel_test.cc
           transport/weights_channel_test.cc
-  LIBS lsnav_transport lsnav_transport_testing LABELS sanitize)
+  LIBS lsnav_transport lsnav_transport_testing LABELS sanitize FASTDDS)
 
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc

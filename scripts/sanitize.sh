@@ -6,12 +6,14 @@
 # be reported. Any report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Findings inside the uninstrumented Debian libraries are theirs, not ours: see the file.
-export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
+# The one third-party finding (inside Fast DDS) is turned off where it fires, with its
+# reason, in CMakeLists.txt (LSNAV_FASTDDS_ASAN_ENV); nothing else is suppressed.
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Waiting bounds in the tests stretch by this factor (tests/time_scale.h).
 export LSNAV_TEST_TIME_SCALE=3
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Sanitize >/dev/null
-cmake --build build-asan -j"$(nproc)"
+# The label's executables (distributed_test brings lsnav, lsnav-learner and lsnav-actor).
+cmake --build build-asan -j"$(nproc)" --target common_test sim_test slam_test env_test actor_test learner_test \
+  transport_test idl_test fuzz_test distributed_test asan_canary
 ctest --test-dir build-asan -L sanitize --output-on-failure -j"$(nproc)"

@@ -48,7 +48,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   # The hostile peer against the sanitized executables, in the sanitizer run's subset.
   add_test(NAME hostile_peer_sanitized COMMAND distributed_test --gtest_filter=*AHostilePeer*
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(hostile_peer_sanitized PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS sanitize)
+  set_tests_properties(hostile_peer_sanitized PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS sanitize
+                       ENVIRONMENT_MODIFICATION "${LSNAV_FASTDDS_ASAN_ENV}")
 endif()
 
 # The compose file is valid (no Docker engine runs here; this is what can be checked).
