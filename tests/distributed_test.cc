@@ -344,6 +344,18 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
       << "learner session " << hostile->LearnerSession() << ", actor sessions " << hostile->ActorSessions().size();
   const uint64_t learner_session = hostile->LearnerSession();
   const common::HostilePeer::ActorSession victim = hostile->ActorSessions().front();
+  // Every hostile writer must reach the run's readers before it sends, or a sample written
+  // first is simply never delivered (its raw writer, a participant of its own, is
+  // discovered on its own time). Sequences and weights also match the peer's own readers.
+  using Topic = common::HostilePeer::Topic;
+  ASSERT_TRUE(common::WaitFor(
+      [&] {
+        return hostile->Matched(Topic::kSequences) >= 2 && hostile->Matched(Topic::kRawSequences) >= 2 &&
+               hostile->Matched(Topic::kWeights) >= 2 && hostile->Matched(Topic::kProgress) >= 1 &&
+               hostile->Matched(Topic::kEpisodes) >= 1;
+      },
+      20 * TimeScale()))
+      << "raw sequences matched " << hostile->Matched(Topic::kRawSequences);
 
   proto::ExperimentConfig config;
   ASSERT_TRUE(common::LoadExperimentConfig("configs/paper.textproto", {}, &config, &error)) << error;
