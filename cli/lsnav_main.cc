@@ -13,8 +13,10 @@
 #include "cli/train_command.h"
 #include "common/cli/command_line.h"
 #include "common/logging/process_logger.h"
+#include "learner/allocator_tuning.h"
 
 int main(int argc, char** argv) {
+  lsnav::learner::KeepFreedTensorMemoryInTheHeap();  // `train --inprocess` and the benchmarks train here
   CLI::App app("lsnav: localisation-safe mapless navigation, trained over Fast DDS", "lsnav");
   // Not require_subcommand(): CLI11 would then report a missing subcommand before an
   // unknown flag, hiding the real mistake.

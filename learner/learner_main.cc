@@ -10,6 +10,7 @@
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 #include "common/logging/process_logger.h"
+#include "learner/allocator_tuning.h"
 #include "learner/distributed_learner.h"
 
 namespace {
@@ -21,6 +22,7 @@ void OnSignal(int) { ++g_signals; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  lsnav::learner::KeepFreedTensorMemoryInTheHeap();
   CLI::App app("lsnav-learner: trains the LSTM-DQN from the actors' sequences and "
                "broadcasts weights over Fast DDS",
                "lsnav-learner");

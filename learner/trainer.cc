@@ -1,14 +1,12 @@
 #include "learner/trainer.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <google/protobuf/text_format.h>
 #include <torch/torch.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "common/io/output_file.h"
 #include "learner/n_step.h"
 #include "learner/q_network.h"
 
@@ -192,7 +190,7 @@ std::vector<float> Trainer::QValues(const std::vector<float>& observations, int 
 }
 
 bool Trainer::Save(const std::string& path, std::string* error) const {
-  const std::string temporary = path + ".tmp";
+  const std::string temporary = common::TemporaryPathFor(path);
   try {
     torch::serialize::OutputArchive archive;
     torch::serialize::OutputArchive online, target, optimizer;
@@ -212,16 +210,7 @@ bool Trainer::Save(const std::string& path, std::string* error) const {
     *error = path + ": cannot write checkpoint (" + e.what_without_backtrace() + ")";
     return false;
   }
-  // fsync so that the rename never exposes a file whose data is still in flight.
-  const int fd = ::open(temporary.c_str(), O_RDONLY);
-  const bool synced = fd >= 0 && ::fsync(fd) == 0;
-  if (fd >= 0) ::close(fd);
-  if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    *error = path + ": cannot write checkpoint";
-    return false;
-  }
-  return true;
+  return common::CommitFile(temporary, path, error);
 }
 
 bool Trainer::Load(const std::string& path, std::string* error) {

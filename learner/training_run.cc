@@ -4,8 +4,6 @@
 #include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -90,11 +88,6 @@ std::unique_ptr<TrainingRun> TrainingRun::Open(const proto::ExperimentConfig& co
     *error = out_dir + ": cannot create run directory (" + ec.message() + ")";
     return nullptr;
   }
-  // libtorch frees and re-allocates tensors of hundreds of KB on every update; glibc's
-  // defaults hand them back to the kernel each time, and the page faults cost the learner
-  // process ~15% of its updates (measured). Keep freed memory in the heap instead.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   auto state = std::make_unique<State>(config);
   state->out_dir = out_dir;
   state->weights = std::move(weights);

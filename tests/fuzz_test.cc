@@ -15,7 +15,6 @@
 #include "actors/env/nav_map.h"
 #include "actors/env/rollout.h"
 #include "actors/sim/map_loader.h"
-#include "actors/sim/sim_test_maps.h"
 #include "actors/sim/trajectory_file.h"
 #include "common/config/experiment_config.h"
 #include "common/rl/episode_check.h"

@@ -9,7 +9,6 @@
 
 #include "actors/sim/map_geometry.h"
 #include "actors/sim/map_loader.h"
-#include "actors/sim/sim_test_maps.h"
 #include "tests/run_process.h"
 
 namespace {

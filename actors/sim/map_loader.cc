@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 
 #include "actors/sim/map_geometry.h"
@@ -159,6 +160,16 @@ std::string MapPath(const std::string& name_or_path) {
                        name_or_path.find(".textproto") == std::string::npos;
   return common::ResolveDataPath(is_name ? "configs/maps/" + name_or_path + ".textproto"
                                          : name_or_path);
+}
+
+std::vector<std::string> ShippedMapNames() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(common::ResolveDataPath("configs/maps"), ec)) {
+    if (entry.path().extension() == ".textproto") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 bool LoadMap(const std::string& name_or_path, double robot_radius_m, proto::Map* map,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lsnav/proto/map.pb.h"
 
@@ -19,5 +20,9 @@ std::string ValidateMap(const proto::Map& map, double robot_radius_m);
 
 // The file a map name or path refers to.
 std::string MapPath(const std::string& name_or_path);
+
+// The names of the maps shipped in configs/maps/, sorted: whatever files are there, so a
+// new map needs no list of its own anywhere.
+std::vector<std::string> ShippedMapNames();
 
 }  // namespace lsnav::actors::sim

@@ -4,12 +4,12 @@
 
 #include "tests/temp_path.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "actors/sim/map_geometry.h"
 #include "actors/sim/ray_caster.h"
-#include "actors/sim/sim_test_maps.h"
 
 namespace lsnav::actors::sim {
 namespace {
@@ -31,7 +31,9 @@ const std::string kHeader =
     "points { x: 1 y: 9 } closed: true } }\n";
 
 TEST(MapLoader, AllShippedMapsLoad) {
-  for (const std::string& name : ShippedMapNames()) {
+  const std::vector<std::string> names = ShippedMapNames();
+  ASSERT_NE(std::find(names.begin(), names.end(), "train"), names.end()) << "configs/maps/ not found";
+  for (const std::string& name : names) {
     proto::Map map;
     std::string error;
     EXPECT_TRUE(LoadMap(name, kRadius, &map, &error)) << error;

@@ -1,20 +1,12 @@
 #pragma once
 
-#include <string>
-#include <vector>
+#include <utility>
 
 #include "lsnav/proto/map.pb.h"
 
 namespace lsnav::actors::sim {
 
-// Test helpers: the shipped maps' names, and small maps built in code.
-inline const std::vector<std::string>& ShippedMapNames() {
-  static const std::vector<std::string> kNames = {"train",    "corridor", "unseen_1", "unseen_2",
-                                                  "unseen_3", "open_room", "room_corridor", "pilaster_corridor", "aisles"};
-  return kNames;
-}
-
-// An empty axis-aligned box room with walls on its four sides.
+// Test helper: an empty axis-aligned box room with walls on its four sides.
 inline proto::Map BoxRoom(double width, double height) {
   proto::Map map;
   map.set_name("box");

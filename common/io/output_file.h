@@ -4,8 +4,15 @@
 
 namespace lsnav::common {
 
-// Writes `content` to `path` through a temporary file and a rename, so a failed write
-// never leaves a truncated file behind. On failure returns false with a one-line error.
+// Where to write a file that CommitFile will then put at `path`.
+std::string TemporaryPathFor(const std::string& path);
+
+// Makes the completely written `temporary` the file at `path`: fsync, then rename, so
+// neither a reader nor a crash ever sees a truncated file (or one whose data is still in
+// flight). On failure removes `temporary` and returns false with a one-line error.
+bool CommitFile(const std::string& temporary, const std::string& path, std::string* error);
+
+// Writes `content` to `path` through TemporaryPathFor and CommitFile.
 bool WriteFileAtomically(const std::string& path, const std::string& content, std::string* error);
 
 }  // namespace lsnav::common

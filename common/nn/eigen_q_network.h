@@ -16,7 +16,8 @@ struct LstmState {
 
 // Q-values from a flat weight array with Eigen only, for the actors, which never link
 // libtorch. Computes exactly what the learner's libtorch model does: LSTM, ReLU dense
-// layers, linear output. Thread-compatible: Forward() is const.
+// layers, linear output. Not thread-safe, const or not: Forward() reuses scratch buffers
+// so that it allocates nothing, so each thread needs a network of its own.
 class EigenQNetwork {
  public:
   EigenQNetwork(const NetworkLayout& layout, const std::vector<float>& weights);

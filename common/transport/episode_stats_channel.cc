@@ -8,7 +8,7 @@
 
 #include "common/transport/dds_entities.h"
 #include "common/transport/sample_fields.h"
-#include "common/transport/weights_channel.h"
+#include "common/transport/schema_version.h"
 #include "lsnav/dds/episode_statsPubSubTypes.h"
 
 namespace lsnav::common {

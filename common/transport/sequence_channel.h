@@ -51,11 +51,13 @@ class SequencePublisher {
   uint64_t next_number_ = 1;
 };
 
-// The learner's end. Its ingest thread takes sequences from the reader's history; while
-// it does not (the replay's rate limiter says wait) the bounded history fills and the
-// actors' writes block: backpressure end to end. Invalid samples are dropped and counted
-// by reason: experiment_id, schema_version, layout_hash, those of SequenceRejection
-// (shape, non_finite, action, reward, ...), duplicate_or_out_of_order (per actor session).
+// The learner's end. Its ingest thread takes sequences from the reader's history and
+// reports what it took; while it does not (the replay's rate limiter says wait) no credit
+// comes back and the actors stop publishing: backpressure end to end, through credit,
+// not through a full history. Invalid samples are dropped and counted by reason:
+// experiment_id, schema_version, layout_hash, those of SequenceRejection (shape,
+// non_finite, action, reward, ...) and of SessionTracker (session_writer,
+// duplicate_or_out_of_order, sequence_jump).
 class SequenceSubscriber {
  public:
   static std::unique_ptr<SequenceSubscriber> Create(DdsParticipant* participant, const SequenceShape& shape,

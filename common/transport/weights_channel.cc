@@ -13,6 +13,7 @@
 #include "common/math/wall_clock.h"
 #include "common/peers/weights_follower.h"
 #include "common/transport/dds_entities.h"
+#include "common/transport/schema_version.h"
 #include "lsnav/dds/weightsPubSubTypes.h"
 
 namespace lsnav::common {

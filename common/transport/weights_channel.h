@@ -10,9 +10,6 @@
 
 namespace lsnav::common {
 
-// Topic samples carry this; a sample with another is from an incompatible build.
-inline constexpr uint32_t kSchemaVersion = 1;
-
 // Learner -> actors, on "lsnav_weights": RELIABLE + TRANSIENT_LOCAL + KEEP_LAST(1) on both
 // ends, so an actor that joins late, or restarts, gets the newest weights at once and
 // never a backlog of stale ones.
