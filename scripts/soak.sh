@@ -18,11 +18,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-runs/soak}
 minutes=${SOAK_MINUTES:-30}
+[[ $minutes =~ ^[1-9][0-9]{0,3}$ ]] || { echo "soak: SOAK_MINUTES must be a whole number of minutes, 1-9999 (got '$minutes')" >&2; exit 1; }
+[[ ${SOAK_SEED:-7} =~ ^[0-9]{1,5}$ ]] || { echo "soak: SOAK_SEED must be a number 0-99999 (got '$SOAK_SEED')" >&2; exit 1; }
 actors=4
 bin=build/bin
 for b in lsnav-learner lsnav-actor; do
   [[ -x $bin/$b ]] || { echo "soak: $bin/$b missing; run scripts/build.sh first" >&2; exit 1; }
 done
+# Only a soak's own earlier output is ever removed.
+if [[ -e $out && ! -f $out/soak.log ]] && [[ -n $(ls -A "$out" 2>/dev/null) || ! -d $out ]]; then
+  echo "soak: $out exists and is not an earlier soak's directory; give another OUT_DIR" >&2
+  exit 1
+fi
 rm -rf "$out"
 mkdir -p "$out"
 RANDOM=${SOAK_SEED:-7}
@@ -72,6 +79,9 @@ kill_hard() {  # $1: pid, $2: name
 }
 
 declare -a actor_pid
+# Stopped early (Ctrl-C, a timeout): take the learner and the actors down with the script.
+trap 'kill -KILL $(jobs -p) 2>/dev/null || true' EXIT
+trap 'exit 130' INT TERM
 echo "seconds,learner_life,learner_rss_mb,actors_rss_mb,updates" >"$out/rss.csv"
 start_learner --out "$out"
 life=1
