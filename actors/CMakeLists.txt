@@ -8,7 +8,6 @@ add_library(lsnav_sim STATIC
   sim/pose_sampler.cc
   sim/range_noise.cc
   sim/ray_caster.cc
-  sim/sim_benchmark.cc
   sim/svg_renderer.cc
   sim/trajectory_file.cc
   sim/world.cc)
@@ -27,7 +26,6 @@ add_library(lsnav_slam STATIC
   slam/point_to_line.cc
   slam/pose_covariance.cc
   slam/scan_matcher.cc
-  slam/scanmatch_benchmark.cc
   slam/scripted_robot.cc
   slam/waypoint_driver.cc)
 target_link_libraries(lsnav_slam PUBLIC lsnav_sim lsnav_common Eigen3::Eigen)
@@ -41,7 +39,6 @@ lsnav_add_test(slam_test
 # The navigation task: eq. 8 rewards, outcomes, observations from the estimated pose.
 add_library(lsnav_env STATIC
   env/baseline_policies.cc
-  env/env_benchmark.cc
   env/health_calibration.cc
   env/health_drive.cc
   env/health_map.cc
@@ -55,6 +52,7 @@ lsnav_add_test(env_test SOURCES env/nav_env_test.cc env/nav_map_test.cc LIBS lsn
 
 # The actor side of training: the Eigen policy stepping environments into sequences.
 add_library(lsnav_actor STATIC
+  actor/actor_loop.cc
   actor/distributed_actor.cc
   actor/env_runner.cc
   actor/exploration.cc
@@ -62,7 +60,7 @@ add_library(lsnav_actor STATIC
   actor/sequence_backlog.cc)
 target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common PRIVATE lsnav_transport)
 
-lsnav_add_test(actor_test SOURCES actor/sequence_backlog_test.cc LIBS lsnav_actor LABELS sanitize)
+lsnav_add_test(actor_test SOURCES actor/actor_loop_test.cc actor/sequence_backlog_test.cc LIBS lsnav_actor LABELS sanitize)
 
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/lidar_test.cc sim/map_loader_test.cc
@@ -72,3 +70,8 @@ lsnav_add_test(sim_test
 
 add_executable(lsnav-actor actor_main.cc)
 target_link_libraries(lsnav-actor PRIVATE lsnav_actor lsnav_common)
+
+# Benchmarks, beside what they measure but outside the production libraries: only
+# `lsnav bench` links them.
+add_library(lsnav_actors_bench STATIC sim/sim_benchmark.cc slam/scanmatch_benchmark.cc env/env_benchmark.cc)
+target_link_libraries(lsnav_actors_bench PUBLIC lsnav_env lsnav_slam lsnav_sim lsnav_common)

@@ -8,7 +8,7 @@
 #include "actors/env/env_benchmark.h"
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
-#include "cli/system_benchmark.h"
+#include "cli/launch/system_benchmark.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 #include "learner/learner_benchmark.h"
@@ -133,7 +133,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       bench, exit_code, "system", "learner + 1, 2, 4 actor processes over Fast DDS against in-process training",
       "--seconds", "seconds per run", 20,
       [repeats](const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* r, std::string* error) {
-        return RunSystemBenchmark(config, seconds, *repeats, r, error);
+        return launch::RunSystemBenchmark(config, seconds, *repeats, r, error);
       },
       PrintSystem);
   system->add_option("--repeats", *repeats, "rounds of all the runs; the figures are medians")

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/distributed_training.h"
-#include "cli/inprocess_training.h"
+#include "cli/launch/distributed_training.h"
+#include "cli/launch/inprocess_training.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 
@@ -38,14 +38,14 @@ int Run(const TrainFlags& flags) {
   proto::TrainingSummary summary;
   bool ok;
   if (flags.inprocess) {
-    ok = RunInProcessTraining(config, flags.budget, flags.out, g_stop, &summary, &error);
+    ok = launch::RunInProcessTraining(config, flags.budget, flags.out, g_stop, &summary, &error);
   } else {
-    DistributedTrainingOptions options;
+    launch::DistributedTrainingOptions options;
     options.actors = flags.actors;
     options.budget = flags.budget;
     options.out_dir = flags.out;
-    DistributedTrainingResult result;
-    ok = RunDistributedTraining(config, options, g_stop, &result, &error);
+    launch::DistributedTrainingResult result;
+    ok = launch::RunDistributedTraining(config, options, g_stop, &result, &error);
     summary = result.summary;
   }
   if (!ok) {

@@ -3,9 +3,9 @@ find_package(Torch REQUIRED)
 
 add_library(lsnav_learner STATIC
   distributed_learner.cc
-  learner_benchmark.cc
   n_step.cc
   q_network.cc
+  run_recorder.cc
   replay/rate_limiter.cc
   replay/recurrent_replay.cc
   replay/sum_tree.cc
@@ -14,8 +14,11 @@ add_library(lsnav_learner STATIC
 target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE lsnav_transport ${TORCH_LIBRARIES})
 
 lsnav_add_test(learner_test
-  SOURCES n_step_test.cc q_network_test.cc replay/recurrent_replay_test.cc trainer_test.cc
+  SOURCES n_step_test.cc q_network_test.cc replay/recurrent_replay_test.cc run_recorder_test.cc trainer_test.cc
   LIBS lsnav_learner ${TORCH_LIBRARIES} LABELS sanitize)
 
 add_executable(lsnav-learner learner_main.cc)
 target_link_libraries(lsnav-learner PRIVATE lsnav_learner lsnav_common)
+
+add_library(lsnav_learner_bench STATIC learner_benchmark.cc)
+target_link_libraries(lsnav_learner_bench PUBLIC lsnav_learner PRIVATE ${TORCH_LIBRARIES})

@@ -20,6 +20,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kTake = std::chrono::milliseconds(100);
+constexpr auto kLastTake = std::chrono::milliseconds(20);  // a reader quiet this long at the end is empty
 constexpr size_t kMaxPendingEpisodes = 4096;
 constexpr auto kMaxEpisodeWait = std::chrono::seconds(60);
 
@@ -48,6 +49,7 @@ struct DistributedLearner::Impl {
   std::unique_ptr<common::EpisodeStatsSubscriber> stats;
   std::unique_ptr<TrainingRun> run;
   std::thread ingest;
+  std::atomic<bool> ingest_finishing{false};  // take what the reader holds, then end
   std::atomic<bool> ingest_done{false};
   std::atomic<double> weights_published_at{0};
   std::atomic<proto::LearnerStatus::State> state{proto::LearnerStatus::TRAINING};
@@ -68,7 +70,11 @@ struct DistributedLearner::Impl {
   void Ingest() {
     common::Sequence sequence;
     while (!ingest_done) {
-      if (!sequences->Take(kTake, &sequence)) continue;
+      const bool finishing = ingest_finishing;
+      if (!sequences->Take(finishing ? kLastTake : kTake, &sequence)) {
+        if (finishing) return;  // the reader is empty
+        continue;
+      }
       // After training stops Insert fails at once: the sequence is counted, not stored.
       while (!ingest_done && !run->Insert(sequence, kTake) && !run->stopped()) sequences->KeepAlive();
     }
@@ -166,7 +172,6 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   });
   stop = true;
   watcher.join();
-  const double train_seconds = std::chrono::duration<double>(Clock::now() - l.start).count();
   l.run->Stop();
   l.state = proto::LearnerStatus::DRAINING;
   l.WriteStatus();
@@ -177,8 +182,7 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   // Whatever is still in the reader was acknowledged to an actor: count it too.
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  l.ingest_done = true;
+  l.ingest_finishing = true;
   l.ingest.join();
   l.ReleaseEpisodes();
   l.state = proto::LearnerStatus::DONE;
@@ -192,10 +196,6 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
   CopyCounts(l.StatsRejections(), summary->mutable_episode_stats_rejected());
   CopyCounts(common::DdsDrops::Counts(), summary->mutable_dds_dropped());
-  // Rates over the training time, not the drain that followed it.
-  summary->set_sequences_per_s(l.Received() / train_seconds);
-  summary->set_updates_per_s((summary->updates() - summary->resumed_from_update()) / train_seconds);
-  summary->set_env_steps_per_s(summary->env_steps() / train_seconds);
   return l.run->WriteSummary(*summary, error);
 }
 

@@ -21,7 +21,8 @@ struct TrainingBudget {
 
 // The learner's half of a training run, the same for `lsnav train --inprocess` and for
 // lsnav-learner, so that the two differ only in how sequences arrive. It owns the
-// replay, the trainer on a thread of its own, and the run directory:
+// replay, the trainer on a thread of its own, and (through a RunRecorder) the run
+// directory:
 //   config.textproto  the config as run
 //   episodes.jsonl    every finished episode's record, stamped with wall_seconds
 //   progress.csv      one line per progress period
@@ -44,6 +45,8 @@ class TrainingRun {
   void Start();
   // Waits while the rate limiter says the learner is behind; false on timeout or after Stop().
   bool Insert(const common::Sequence& sequence, std::chrono::milliseconds timeout);
+  // Waits up to `timeout` until an Insert would not wait; false on timeout or after Stop().
+  bool WaitForInsertRoom(std::chrono::milliseconds timeout);
   // Records a finished episode. Thread-safe.
   void AddEpisode(const proto::EpisodeRecord& record);
   // Logs a progress line (with `extra()` appended) and a progress.csv row every 5 s until
@@ -51,10 +54,10 @@ class TrainingRun {
   void RunUntil(const TrainingBudget& budget, const std::atomic<bool>& stop, const std::function<std::string()>& extra);
   // Ends training: no more updates, Insert() fails at once. Idempotent.
   void Stop();
-  // After Stop(): the final checkpoint and curve.svg, and `summary` filled (rates from
-  // the records on disk) for the caller to extend and then write with WriteSummary.
+  // Stops, then writes the final checkpoint, curve.svg and summary.json (RunRecorder),
+  // and returns the summary for the caller to add counts only it knows to.
   bool Finish(proto::TrainingSummary* summary, std::string* error);
-  // Writes summary.json.
+  // Rewrites summary.json with those additions.
   bool WriteSummary(const proto::TrainingSummary& summary, std::string* error) const;
 
   bool stopped() const;

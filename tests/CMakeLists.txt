@@ -52,6 +52,13 @@ if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
                        ENVIRONMENT_MODIFICATION "${LSNAV_FASTDDS_ASAN_ENV}")
 endif()
 
+# summary.json means the same in-process and over DDS (one formula, learner/run_recorder.h).
+add_executable(summary_parity_test summary_parity_test.cc)
+target_link_libraries(summary_parity_test PRIVATE lsnav_common lsnav_test_process GTest::gtest_main)
+target_compile_definitions(summary_parity_test PRIVATE ${lsnav_bins})
+add_dependencies(summary_parity_test lsnav lsnav-actor lsnav-learner)
+gtest_discover_tests(summary_parity_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
+
 # The compose file is valid (no Docker engine runs here; this is what can be checked).
 add_test(NAME compose_file_is_valid COMMAND docker-compose -f deploy/docker-compose.yml config -q
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <thread>
 
-#include "cli/child_process.h"
+#include "cli/launch/child_process.h"
 #include "common/cli/json_output.h"
 #include "common/config/experiment_config.h"
 #include "common/math/wall_clock.h"
@@ -32,7 +32,7 @@
 namespace lsnav::tests {
 namespace {
 
-using cli::ChildProcess;
+using cli::launch::ChildProcess;
 
 const int kDomain = 20 + getpid() % 80;
 

@@ -43,7 +43,10 @@ TEST(TrainInProcess, WritesARunDirectory) {
     lsnav::proto::EpisodeRecord record;
     ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(line, &record).ok()) << line;
     outcomes.push_back(record.outcome());
-    if (record.wall_seconds() >= first_update) steady_steps += record.steps();
+    // Up to the end of training (wall_seconds): an episode that ends after it is not counted.
+    if (record.wall_seconds() >= first_update && record.wall_seconds() <= summary.wall_seconds()) {
+      steady_steps += record.steps();
+    }
   }
   EXPECT_NEAR(summary.steady_env_steps_per_s() * summary.training_seconds(), steady_steps, 1e-6 * steady_steps);
   EXPECT_NEAR(summary.steady_updates_per_s() * summary.training_seconds(), summary.updates() - 1, 1e-6);

@@ -58,7 +58,11 @@ bool EnvRunner::Step() {
       continue;
     }
     if (!terminal) slot.builder->Truncate();
-    if (episodes_) episodes_(slot.env->record(), slot.env->trajectory());
+    if (episodes_) {
+      proto::EpisodeRecord record = slot.env->record();
+      record.set_policy_version(version_);
+      episodes_(record, slot.env->trajectory());
+    }
     Begin(&slot);
   }
   return true;

@@ -17,7 +17,6 @@ struct EpisodeOrigin {
   uint32_t actor_id = 0;
   uint64_t session = 0;
   uint64_t participant = 0;
-  uint64_t policy_version = 0;
 };
 
 // Episode records wait here until the session they claim is vouched for (it has sent a

@@ -21,7 +21,7 @@ proto::EpisodeRecord Record(int steps) {
 TEST(PendingEpisodes, RecordsWaitForTheirSessionThenLeaveInOrder) {
   PendingEpisodes pending(8, seconds(30));
   const auto t = Clock::now();
-  const EpisodeOrigin actor{0, 11, 110, 0}, forger{0, 11, 666, 0};
+  const EpisodeOrigin actor{0, 11, 110}, forger{0, 11, 666};
   ASSERT_TRUE(pending.Add(actor, Record(1), t));
   ASSERT_TRUE(pending.Add(forger, Record(2), t));
   ASSERT_TRUE(pending.Add(actor, Record(3), t));
@@ -45,7 +45,7 @@ TEST(PendingEpisodes, AFloodIsBoundedByCapacity) {
   PendingEpisodes pending(4, seconds(30));
   const auto t = Clock::now();
   int accepted = 0;
-  for (int i = 0; i < 300; ++i) accepted += pending.Add({0, 1, 2, 0}, Record(i), t);
+  for (int i = 0; i < 300; ++i) accepted += pending.Add({0, 1, 2}, Record(i), t);
   EXPECT_EQ(accepted, 4);
   EXPECT_EQ(pending.size(), 4u);
 }

@@ -53,13 +53,13 @@ std::unique_ptr<EpisodeStatsPublisher> EpisodeStatsPublisher::Create(DdsParticip
   return std::unique_ptr<EpisodeStatsPublisher>(new EpisodeStatsPublisher(std::move(impl)));
 }
 
-bool EpisodeStatsPublisher::Publish(const proto::EpisodeRecord& r, uint64_t policy_version) {
+bool EpisodeStatsPublisher::Publish(const proto::EpisodeRecord& r) {
   lsnav::dds::EpisodeStats s;
   s.experiment_id(impl_->experiment_id);
   s.schema_version(kSchemaVersion);
   s.actor_id(impl_->actor_id);
   s.session(impl_->session);
-  s.policy_version(policy_version);
+  s.policy_version(r.policy_version());
   FillEpisodeRecord(r, &s);
   return impl_->writer->write(&s);
 }
@@ -101,8 +101,9 @@ struct EpisodeStatsSubscriber::Impl : public dds::DataReaderListener {
     r.set_unsafe_steps(static_cast<int32_t>(std::min<uint32_t>(s.unsafe_steps(), INT32_MAX)));
     r.set_entered_unsafe(s.entered_unsafe());
     r.set_final_position_error_m(s.final_position_error_m());
+    r.set_policy_version(s.policy_version());
     if (const char* field = EpisodeRejection(r, limits)) return rejections.Reject(field, who);
-    sink(EpisodeOrigin{s.actor_id(), s.session(), participant, s.policy_version()}, r);
+    sink(EpisodeOrigin{s.actor_id(), s.session(), participant}, r);
   }
 
   dds::DataReader* reader = nullptr;

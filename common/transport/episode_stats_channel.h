@@ -21,7 +21,7 @@ class EpisodeStatsPublisher {
   static std::unique_ptr<EpisodeStatsPublisher> Create(DdsParticipant* participant, uint32_t actor_id,
                                                        std::string* error);
   ~EpisodeStatsPublisher();
-  bool Publish(const proto::EpisodeRecord& record, uint64_t policy_version);
+  bool Publish(const proto::EpisodeRecord& record);
   // Readers currently matched (records written with none are not kept for later).
   int matched() const;
 

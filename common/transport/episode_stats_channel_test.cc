@@ -33,6 +33,11 @@ proto::EpisodeRecord Record(proto::Outcome outcome, int steps) {
   return r;
 }
 
+proto::EpisodeRecord Versioned(proto::EpisodeRecord record, uint64_t policy_version) {
+  record.set_policy_version(policy_version);
+  return record;
+}
+
 TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
   std::string error;
   auto learner = DdsParticipant::Create(ShmOnlyTransport(100), kExperiment, "learner", &error);
@@ -59,26 +64,25 @@ TEST(EpisodeStatsChannel, RecordsArriveWholeAndBadOnesAreCounted) {
   ASSERT_NE(subscriber, nullptr) << error;
   ASSERT_NE(publisher, nullptr) << error;
   ASSERT_TRUE(WaitFor([&] { return publisher->matched() > 0; }));
-  ASSERT_TRUE(publisher->Publish(Record(proto::SUCCESS, 120), 50));
+  ASSERT_TRUE(publisher->Publish(Versioned(Record(proto::SUCCESS, 120), 50)));
   proto::EpisodeRecord nan = Record(proto::LOST, 10);
   nan.set_episode_return(std::nan(""));
-  ASSERT_TRUE(publisher->Publish(nan, 50));
-  ASSERT_TRUE(publisher->Publish(Record(proto::OUTCOME_UNSPECIFIED, 10), 50));
+  ASSERT_TRUE(publisher->Publish(nan));
+  ASSERT_TRUE(publisher->Publish(Record(proto::OUTCOME_UNSPECIFIED, 10)));
   proto::EpisodeRecord long_name = Record(proto::SUCCESS, 10);
   long_name.set_map(std::string(300, 'x'));  // over the limit, within the type's size
-  ASSERT_TRUE(publisher->Publish(long_name, 50));
-  ASSERT_TRUE(publisher->Publish(Record(proto::COLLISION, 7), 100));
+  ASSERT_TRUE(publisher->Publish(long_name));
+  ASSERT_TRUE(publisher->Publish(Versioned(Record(proto::COLLISION, 7), 100)));
   auto count = [&] {
     std::lock_guard<std::mutex> lock(mutex);
     return records.size();
   };
   ASSERT_TRUE(WaitFor([&] { return count() == 2 && subscriber->rejections().total() == 3; }));
   std::lock_guard<std::mutex> lock(mutex);
-  EXPECT_EQ(records[0].SerializeAsString(), Record(proto::SUCCESS, 120).SerializeAsString());
+  EXPECT_EQ(records[0].SerializeAsString(), Versioned(Record(proto::SUCCESS, 120), 50).SerializeAsString());
   EXPECT_EQ(records[1].outcome(), proto::COLLISION);
   EXPECT_EQ(sources[0].actor_id, 3u);
-  EXPECT_EQ(sources[0].policy_version, 50u);
-  EXPECT_EQ(sources[1].policy_version, 100u);
+  EXPECT_EQ(records[1].policy_version(), 100u);
   EXPECT_EQ(sources[0].session, actor->session());
   EXPECT_EQ(sources[0].participant, sources[1].participant);  // one process, one participant
   EXPECT_EQ(subscriber->rejections().counts().at("episode_return"), 1);

@@ -1,5 +1,7 @@
 #include "common/transport/sequence_channel.h"
 
+#include <condition_variable>
+
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <algorithm>
@@ -73,6 +75,7 @@ struct SequencePublisher::Impl : public dds::DataReaderListener, public dds::Dat
     } else if (status.current_count_change < 0 && --readers_of[participant] <= 0) {
       readers_of.erase(participant);
     }
+    changed.notify_all();
   }
 
   bool LearnerReaderMatched() const { return readers_of.count(learner_participant) > 0; }  // under mutex
@@ -107,6 +110,7 @@ struct SequencePublisher::Impl : public dds::DataReaderListener, public dds::Dat
           rejections.Reject("other_learner", "learner session " + std::to_string(p.learner_session()));
           break;
       }
+      changed.notify_all();
     }
   }
 
@@ -118,6 +122,7 @@ struct SequencePublisher::Impl : public dds::DataReaderListener, public dds::Dat
   uint64_t session = 0;
   Rejections rejections{"ingest_progress"};
   mutable std::mutex mutex;  // guards the ledger and the matching below
+  mutable std::condition_variable changed;  // credit or matching may have changed
   CreditLedger ledger;
   uint64_t learner_participant = 0;             // the followed learner's
   std::map<uint64_t, int> readers_of;           // matched sequence readers by participant
@@ -162,6 +167,12 @@ bool SequencePublisher::HasCredit() const {
   // never come back (measured: a stalled actor in 3 runs of 8).
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->LearnerReaderMatched() && impl_->ledger.HasCredit();
+}
+
+bool SequencePublisher::WaitForCredit(std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  return impl_->changed.wait_for(lock, timeout,
+                                 [this] { return impl_->LearnerReaderMatched() && impl_->ledger.HasCredit(); });
 }
 
 uint64_t SequencePublisher::taken() const {

@@ -31,6 +31,8 @@ class SequencePublisher {
   ~SequencePublisher();
   // True while the learner has granted room for another sequence.
   bool HasCredit() const;
+  // Waits up to `timeout` for credit (a progress report or a match wakes it); HasCredit().
+  bool WaitForCredit(std::chrono::milliseconds timeout) const;
   // Writes one sequence; call only with credit. False if Fast DDS refused it.
   bool Publish(const Sequence& sequence);
   // Waits until every matched reader has acknowledged everything written; false on timeout.

@@ -1,5 +1,7 @@
 #include "common/transport/weights_channel.h"
 
+#include <condition_variable>
+
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <chrono>
@@ -128,6 +130,7 @@ struct WeightsSubscriber::Impl : public dds::DataReaderListener {
     newest.publish_time_ns = sample.publish_time_ns();
     newest.values = std::move(sample.values());
     fresh = true;
+    arrived.notify_all();
   }
 
   dds::DataReader* reader = nullptr;
@@ -136,9 +139,10 @@ struct WeightsSubscriber::Impl : public dds::DataReaderListener {
   int64_t num_floats = 0;
   Rejections rejections{"weights"};
   std::mutex mutex;
+  std::condition_variable arrived;  // `fresh` became true
   WeightsFollower follower{WeightsFollower::Options{}};
   bool fresh = false;  // `newest` has not been taken yet
-  ReceivedWeights newest;
+  PolicyWeights newest;
 };
 
 WeightsSubscriber::WeightsSubscriber(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -163,12 +167,17 @@ std::unique_ptr<WeightsSubscriber> WeightsSubscriber::Create(DdsParticipant* par
   return std::unique_ptr<WeightsSubscriber>(new WeightsSubscriber(std::move(impl)));
 }
 
-bool WeightsSubscriber::TakeNewer(ReceivedWeights* weights) {
+bool WeightsSubscriber::TakeNewer(PolicyWeights* weights) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   if (!impl_->fresh) return false;
   impl_->fresh = false;
   *weights = std::move(impl_->newest);  // later samples are compared by version alone
   return true;
+}
+
+bool WeightsSubscriber::WaitForNewer(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  return impl_->arrived.wait_for(lock, timeout, [this] { return impl_->fresh; });
 }
 
 const Rejections& WeightsSubscriber::rejections() const { return impl_->rejections; }

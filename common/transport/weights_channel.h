@@ -1,10 +1,12 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/rl/policy_weights.h"
 #include "common/transport/dds_participant.h"
 #include "common/transport/rejections.h"
 
@@ -29,12 +31,6 @@ class WeightsPublisher {
   std::unique_ptr<Impl> impl_;
 };
 
-struct ReceivedWeights {
-  uint64_t version = 0;
-  int64_t publish_time_ns = 0;  // the learner's CLOCK_REALTIME at write()
-  std::vector<float> values;
-};
-
 // The actor's end: keeps the newest weights its WeightsFollower takes (one learner
 // session and writer, versions moving forward plausibly, a switch only once the followed
 // learner has been silent; common/peers/weights_follower.h). A sample from another
@@ -47,7 +43,9 @@ class WeightsSubscriber {
                                                    int64_t num_floats, std::string* error);
   ~WeightsSubscriber();
   // Moves out the newest weights if they arrived since the last call. Thread-safe.
-  bool TakeNewer(ReceivedWeights* weights);
+  bool TakeNewer(PolicyWeights* weights);
+  // Waits up to `timeout` for weights not yet taken; true if there are some.
+  bool WaitForNewer(std::chrono::milliseconds timeout);
   const Rejections& rejections() const;
 
  private:

@@ -36,7 +36,7 @@ TEST(WeightsChannel, LateJoinerGetsTheNewestWeightsAtOnce) {
   ASSERT_NE(actor, nullptr) << error;
   auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 129541, &error);
   ASSERT_NE(subscriber, nullptr) << error;
-  ReceivedWeights weights;
+  PolicyWeights weights;
   ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
   EXPECT_EQ(weights.version, 2u);  // keep-last 1: only the newest, never the stale v1
   EXPECT_EQ(weights.values, v2);
@@ -52,7 +52,7 @@ TEST(WeightsChannel, AResumedLearnerIsFollowedEvenFromALowerVersion) {
   std::string error;
   auto actor = DdsParticipant::Create(ShmOnly(), kExperiment, "actor", &error);
   auto subscriber = WeightsSubscriber::Create(actor.get(), kHash, 2, &error);
-  ReceivedWeights weights;
+  PolicyWeights weights;
   {
     auto learner = DdsParticipant::Create(ShmOnly(), kExperiment, "learner", &error);
     auto publisher = WeightsPublisher::Create(learner.get(), kHash, &error);
@@ -89,7 +89,7 @@ TEST(WeightsChannel, BadSamplesAreCountedAndDropped) {
   ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 2; }));
   ASSERT_TRUE(right->Publish(9, {1, 2, std::nanf(""), 4}));
   ASSERT_TRUE(WaitFor([&] { return subscriber->rejections().total() == 3; }));
-  ReceivedWeights weights;
+  PolicyWeights weights;
   EXPECT_FALSE(subscriber->TakeNewer(&weights));  // nothing trusted so far
   ASSERT_TRUE(right->Publish(10, {1, 2, 3, 4}));
   ASSERT_TRUE(WaitFor([&] { return subscriber->TakeNewer(&weights); }));
@@ -111,7 +111,7 @@ TEST(WeightsChannel, ExperimentsAreIsolated) {
   ASSERT_TRUE(foreign->Publish(1, {1, 2}));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(foreign->matched(), 0);  // another partition: never matched
-  ReceivedWeights weights;
+  PolicyWeights weights;
   EXPECT_FALSE(subscriber->TakeNewer(&weights));
 }
 

@@ -30,6 +30,11 @@ bool RecurrentReplay::Insert(common::Sequence sequence, std::chrono::millisecond
   return true;
 }
 
+bool RecurrentReplay::WaitForInsertRoom(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return can_insert_.wait_for(lock, timeout, [&] { return closed_ || limiter_.CanInsert(); }) && !closed_;
+}
+
 bool RecurrentReplay::Sample(int count, std::chrono::milliseconds timeout, std::vector<SampledSequence>* batch) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (!can_sample_.wait_for(lock, timeout, [&] { return closed_ || limiter_.CanSample(count); }) || closed_) {

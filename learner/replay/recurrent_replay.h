@@ -33,6 +33,8 @@ class RecurrentReplay {
   explicit RecurrentReplay(const proto::ReplayOptions& options, uint64_t seed = 1);
 
   bool Insert(common::Sequence sequence, std::chrono::milliseconds timeout);
+  // Waits up to `timeout` until an Insert would not wait; false on timeout or after Close().
+  bool WaitForInsertRoom(std::chrono::milliseconds timeout);
   bool Sample(int count, std::chrono::milliseconds timeout, std::vector<SampledSequence>* batch);
   // priority = eta * max|delta| + (1 - eta) * mean|delta| per sampled sequence, computed
   // by the trainer; stale keys (already evicted) are ignored.

@@ -7,7 +7,7 @@
 #include "lsnav/proto/config.pb.h"
 #include "lsnav/proto/episode.pb.h"
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 
 // `lsnav train --inprocess`: environments stepped in this process feed the learner's
 // TrainingRun directly (no DDS). One thread steps the environments with the Eigen policy,
@@ -18,4 +18,4 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
                           const std::string& out_dir, const std::atomic<bool>& stop,
                           proto::TrainingSummary* summary, std::string* error);
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

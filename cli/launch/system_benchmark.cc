@@ -1,4 +1,4 @@
-#include "cli/system_benchmark.h"
+#include "cli/launch/system_benchmark.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "cli/child_process.h"
-#include "cli/distributed_training.h"
-#include "cli/inprocess_training.h"
+#include "cli/launch/child_process.h"
+#include "cli/launch/distributed_training.h"
+#include "cli/launch/inprocess_training.h"
 #include "common/math/statistics.h"
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 namespace {
 
 constexpr int kHeadlineActors = 2;  // the default launch
@@ -133,4 +133,4 @@ bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int 
   return true;
 }
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

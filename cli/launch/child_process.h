@@ -8,7 +8,7 @@
 
 struct rusage;
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 
 // User + system seconds of a getrusage()/wait4() report.
 double CpuSeconds(const rusage& usage);
@@ -44,4 +44,4 @@ class ChildProcess {
   double cpu_seconds_ = 0;
 };
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

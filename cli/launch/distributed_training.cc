@@ -1,4 +1,4 @@
-#include "cli/distributed_training.h"
+#include "cli/launch/distributed_training.h"
 
 #include <google/protobuf/text_format.h>
 #include <spdlog/spdlog.h>
@@ -8,11 +8,12 @@
 #include <filesystem>
 #include <thread>
 
-#include "cli/child_process.h"
+#include "cli/launch/actor_reports.h"
+#include "cli/launch/child_process.h"
 #include "common/cli/json_output.h"
 #include "common/io/output_file.h"
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -132,24 +133,15 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
     return false;
   }
 
-  proto::TrainingSummary& summary = result->summary;
-  int64_t env_steps = 0;
   for (int i = 0; i < options.actors; ++i) {
     proto::ActorStatus status;
     if (!common::ReadJsonFile(dir + "/actor_" + std::to_string(i) + ".json", &status)) status.set_actor_id(i);
-    const std::string id = std::to_string(i);
-    (*summary.mutable_sequences_sent())[id] = status.sequences_sent();
-    (*summary.mutable_actor_weights_versions())[id] = status.weights_version();
-    if (!summary.sequences_received().count(id)) (*summary.mutable_sequences_received())[id] = 0;
-    env_steps += status.env_steps();
     result->actors.push_back(status);
   }
-  summary.set_env_steps(env_steps);
-  summary.set_env_steps_per_s(env_steps / result->train_seconds);
-  summary.set_updates_per_s(summary.updates() / result->train_seconds);
-  if (!common::WriteJsonFile(dir + "/summary.json", summary, error)) return false;
+  AddActorReports(result->actors, &result->summary);
+  if (!common::WriteJsonFile(dir + "/summary.json", result->summary, error)) return false;
   if (failed) *error = "lsnav train: a process failed; see the messages above";
   return !failed;
 }
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

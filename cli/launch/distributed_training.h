@@ -8,7 +8,7 @@
 #include "lsnav/proto/config.pb.h"
 #include "lsnav/proto/episode.pb.h"
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 
 struct DistributedTrainingOptions {
   int actors = 2;
@@ -35,4 +35,4 @@ struct DistributedTrainingResult {
 bool RunDistributedTraining(const proto::ExperimentConfig& config, const DistributedTrainingOptions& options,
                             const std::atomic<bool>& stop, DistributedTrainingResult* result, std::string* error);
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

@@ -1,4 +1,4 @@
-#include "cli/child_process.h"
+#include "cli/launch/child_process.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <thread>
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 
 double CpuSeconds(const rusage& usage) {
   return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec * 1e-6;
@@ -83,4 +83,4 @@ std::string ChildProcess::DescribeExit() const {
   return std::string("killed by signal ") + std::to_string(-code_) + " (" + ::strsignal(-code_) + ")";
 }
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

@@ -5,7 +5,7 @@
 #include "lsnav/proto/bench.pb.h"
 #include "lsnav/proto/config.pb.h"
 
-namespace lsnav::cli {
+namespace lsnav::cli::launch {
 
 // Runs `lsnav train --inprocess`, then the learner with 1, 2 and 4 actor processes, each
 // for `seconds`, one after another on this machine, in scratch run directories; `repeats`
@@ -13,4 +13,4 @@ namespace lsnav::cli {
 bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int repeats,
                         proto::SystemBenchmark* result, std::string* error);
 
-}  // namespace lsnav::cli
+}  // namespace lsnav::cli::launch

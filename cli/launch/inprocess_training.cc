@@ -1,0 +1,46 @@
+#include "cli/launch/inprocess_training.h"
+
+#include <fmt/format.h>
+
+#include <thread>
+
+#include "actors/actor/actor_loop.h"
+#include "cli/launch/inprocess_link.h"
+
+namespace lsnav::cli::launch {
+namespace {
+
+constexpr int kTrajectoryEvery = 10;  // episodes between saved trajectories
+
+}  // namespace
+
+bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::TrainingBudget& budget,
+                          const std::string& out_dir, const std::atomic<bool>& stop,
+                          proto::TrainingSummary* summary, std::string* error) {
+  const auto map = actors::env::NavMap::Load(config.simulator().map(), config, error);
+  if (map == nullptr) return false;
+  InProcessLink link(out_dir + "/trajectories.jsonl", kTrajectoryEvery);
+  auto run = learner::TrainingRun::Open(
+      config, out_dir, false, [&link](uint64_t version, const std::vector<float>& w) { link.Publish(version, w); },
+      error);
+  if (run == nullptr) return false;
+  link.set_run(run.get());
+  actors::ActorLoop actor(config, map, actors::ActorIdentity{}, &link, &link);
+  std::atomic<bool> actor_stop{false};
+  std::string actor_error;
+  run->Start();
+  std::thread acting([&] { actor.Run(actor_stop, &actor_error); });
+  run->RunUntil(budget, stop, [&] {
+    return fmt::format("env steps {} ({:.0f}/s)", actor.env_steps(), actor.env_steps() / actor.Seconds());
+  });
+  run->Stop();
+  actor_stop = true;
+  acting.join();
+  if (!actor_error.empty()) {
+    *error = "lsnav train --inprocess: " + actor_error;
+    return false;
+  }
+  return run->Finish(summary, error);
+}
+
+}  // namespace lsnav::cli::launch
