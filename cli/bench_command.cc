@@ -77,6 +77,8 @@ void PrintEnv(const proto::EnvBenchmark& r) {
               r.episodes(), r.action_repeat());
   std::printf("  env steps/s   %8.0f\n  scans/s       %8.0f\n  step, median  %8.1f us\n", r.env_steps_per_s(),
               r.scans_per_s(), r.step_us());
+  std::printf("  both covariance models, timed: %8.0f env steps/s; configured model only x%.3f (median of blocks of %d)\n",
+              r.both_models_env_steps_per_s(), r.speedup_over_both_models(), r.block_steps());
 }
 
 void PrintLearner(const proto::LearnerBenchmark& r) {

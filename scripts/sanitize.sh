@@ -15,5 +15,5 @@ export LSNAV_TEST_TIME_SCALE=3
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Sanitize >/dev/null
 # The label's executables (distributed_test brings lsnav, lsnav-learner and lsnav-actor).
 cmake --build build-asan -j"$(nproc)" --target common_test sim_test slam_test env_test actor_test learner_test \
-  transport_test idl_test fuzz_test distributed_test asan_canary
+  launch_test transport_test idl_test fuzz_test distributed_test asan_canary
 ctest --test-dir build-asan -L sanitize --output-on-failure -j"$(nproc)"

@@ -41,12 +41,16 @@ add_executable(distributed_test distributed_test.cc)
 target_link_libraries(distributed_test PRIVATE lsnav_child_process lsnav_transport lsnav_transport_testing lsnav_common lsnav_test_process
                       GTest::gtest_main)
 target_compile_definitions(distributed_test PRIVATE ${lsnav_bins})
-add_dependencies(distributed_test lsnav lsnav-actor lsnav-learner)
+add_executable(episode_flood tools/episode_flood.cc)
+target_link_libraries(episode_flood PRIVATE lsnav_transport_testing lsnav_transport lsnav_common)
+target_compile_definitions(distributed_test PRIVATE LSNAV_EPISODE_FLOOD_BIN="$<TARGET_FILE:episode_flood>")
+add_dependencies(distributed_test lsnav lsnav-actor lsnav-learner episode_flood)
 gtest_discover_tests(distributed_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  # The hostile peer against the sanitized executables, in the sanitizer run's subset.
-  add_test(NAME hostile_peer_sanitized COMMAND distributed_test --gtest_filter=*AHostilePeer*
+  # The hostile peer, and a learner shut down while its stats source is killed, against the
+  # sanitized executables, in the sanitizer run's subset.
+  add_test(NAME hostile_peer_sanitized COMMAND distributed_test --gtest_filter=*AHostilePeer*:*StatsSource*
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(hostile_peer_sanitized PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS sanitize
                        ENVIRONMENT_MODIFICATION "${LSNAV_FASTDDS_ASAN_ENV}")

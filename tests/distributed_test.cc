@@ -465,6 +465,36 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
   EXPECT_EQ(summary.episodes(), actor.episodes());
 }
 
+// The stats listener's source dies while the learner shuts down: a flood of episode
+// records (from a peer the learner never vouches for, so they fill PendingEpisodes) and
+// a real actor, both killed just as the learner ends its drain. Run under the sanitizers
+// too (hostile_peer_sanitized): nothing the listener touches may be gone before it is.
+TEST_F(Distributed, ALearnerShutsDownCleanlyWhileItsStatsSourceIsKilled) {
+  ChildProcess* learner = Learner({"--log-level", "info"});
+  ChildProcess* actor = Actor(0, 1);
+  ChildProcess* flood = Spawn("flood", {LSNAV_EPISODE_FLOOD_BIN, std::to_string(kDomain), experiment_}, "flood.log");
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().updates() > 20; }, 60 * TimeScale())) << Log("learner.log");
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().episode_stats_rejected().count("unattributed") > 0; },
+                              30 * TimeScale()))
+      << "the flood never reached the learner's stats listener:\n" << Log("flood.log");
+  learner->Signal(SIGTERM);  // stop training: the learner drains
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().state() == proto::LearnerStatus::DRAINING; },
+                              20 * TimeScale()));
+  learner->Signal(SIGTERM);  // end the drain: shutdown begins ...
+  flood->Signal(SIGKILL);    // ... and the sources die under it
+  actor->Signal(SIGKILL);
+  ASSERT_TRUE(learner->WaitFor(60 * TimeScale())) << Log("learner.log");
+  const std::string log = Log("learner.log");
+  EXPECT_TRUE(learner->exited_cleanly()) << learner->DescribeExit() << "\n" << log;
+  for (const char* report : {"AddressSanitizer", "LeakSanitizer", "runtime error"}) {
+    EXPECT_EQ(log.find(report), std::string::npos) << log;
+  }
+  proto::TrainingSummary summary;
+  ASSERT_TRUE(common::ReadJsonFile(dir_ + "/summary.json", &summary)) << log;
+  EXPECT_GT(summary.episode_stats_rejected().at("unattributed"), 0);
+  EXPECT_EQ(LearnerStatus().state(), proto::LearnerStatus::DONE);
+}
+
 TEST_F(Distributed, AnActorWithoutALearnerGivesUpWithOneClearLine) {
   std::string command = std::string(LSNAV_ACTOR_BIN) + " --config configs/paper.textproto --log-level warn" +
                         " --set actor.weights_timeout_s=1";

@@ -40,7 +40,8 @@ class Recorder {
     dataset_->configured_scores.push_back(estimate.health_score);
     for (size_t c = 0; c < detectors_.size(); ++c) {
       const bool map_gradient = candidates_[c].covariance_model == proto::MAP_GRADIENT;
-      detectors_[c].Update(map_gradient ? estimate.map_gradient : estimate.point_to_line, estimate.matched_pose);
+      detectors_[c].Update(map_gradient ? estimate.models->map_gradient : estimate.models->point_to_line,
+                           estimate.matched_pose);
       dataset_->candidate_scores[c].push_back(detectors_[c].score());
     }
   }
@@ -76,7 +77,7 @@ bool DriveScripted(const proto::ExperimentConfig& config, const std::string& map
                    Recorder* recorder, std::string* error) {
   int current = -1;
   const bool ok = slam::DriveLocalisation(
-      config, map_name, o.trajectories, o.seed, o.give_up_error_m, kScriptedMaxSteps,
+      config, map_name, o.trajectories, o.seed, o.give_up_error_m, kScriptedMaxSteps, slam::LocaliserInstruments{true, false},
       [&](const sim::MapGeometry&, const slam::DriveStep& step) {
         if (step.trajectory != current) {
           current = step.trajectory;

@@ -36,12 +36,13 @@ double Reward(proto::Outcome outcome, double progress, const proto::RewardOption
   }
 }
 
-NavEnv::NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavMap> map, uint64_t seed)
+NavEnv::NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavMap> map, uint64_t seed,
+               slam::LocaliserInstruments instruments)
     : config_(config),
       map_(std::move(map)),
       world_(config.simulator(), config.robot(), map_->geometry()),
       lidar_(config.lidar(), map_->geometry(), seed ^ 0x9e3779b97f4a7c15ULL),
-      localiser_(config.localisation(), config.lidar(), seed ^ 0x632be59bd9b4e019ULL),
+      localiser_(config.localisation(), config.lidar(), seed ^ 0x632be59bd9b4e019ULL, instruments),
       rng_(seed) {}
 
 const std::vector<float>& NavEnv::Reset() {

@@ -60,7 +60,9 @@ double Reward(proto::Outcome outcome, double progress, const proto::RewardOption
 // Not thread-safe; one per actor thread.
 class NavEnv {
  public:
-  NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavMap> map, uint64_t seed);
+  // `instruments` are for tools (a benchmark); training uses none.
+  NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavMap> map, uint64_t seed,
+         slam::LocaliserInstruments instruments = {});
 
   // A random start and goal from the map's sampler; returns the first observation.
   const std::vector<float>& Reset();

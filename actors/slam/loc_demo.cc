@@ -115,7 +115,7 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
   const sim::Corridor corridor(geometry, *unsafe, start);
   sim::World world(config.simulator(), config.robot(), geometry);
   sim::Lidar lidar(config.lidar(), geometry, seed);
-  Localiser localiser(config.localisation(), config.lidar(), seed + 1);
+  Localiser localiser(config.localisation(), config.lidar(), seed + 1, LocaliserInstruments{true, false});
   WaypointDriver driver(Script(scenario), config.env().actions().linear_velocity(),
                         config.robot().max_angular_velocity() / 2, kTurnNoise, seed + 2);
 
@@ -141,8 +141,8 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
     step.position_error = (truth.position() - estimate.pose.position()).norm();
     step.heading_error = std::abs(common::NormalizeAngle(truth.theta - estimate.pose.theta));
     step.log10_det = estimate.covariance.log10_det;
-    step.log10_det_map_gradient = estimate.map_gradient.log10_det;
-    step.log10_det_point_to_line = estimate.point_to_line.log10_det;
+    step.log10_det_map_gradient = estimate.models->map_gradient.log10_det;
+    step.log10_det_point_to_line = estimate.models->point_to_line.log10_det;
     step.health_score = estimate.health_score;
     step.lost = estimate.lost;
     step.in_corridor = corridor.Contains(truth.position());

@@ -21,6 +21,7 @@ constexpr double kTurnNoise = 0.05;  // rad/s
 
 bool DriveLocalisation(const proto::ExperimentConfig& config, const std::string& map_name,
                        int trajectories, uint64_t seed, double give_up_error_m, int max_steps,
+                       const LocaliserInstruments& instruments,
                        const std::function<void(const sim::MapGeometry&, const DriveStep&)>& visit,
                        std::string* error) {
   proto::Map map;
@@ -30,7 +31,7 @@ bool DriveLocalisation(const proto::ExperimentConfig& config, const std::string&
   const sim::ClearanceGrid paths(geometry, kPathClearance, 0.05);
   sim::World world(config.simulator(), config.robot(), geometry);
   sim::Lidar lidar(config.lidar(), geometry, seed);
-  Localiser localiser(config.localisation(), config.lidar(), seed + 1);
+  Localiser localiser(config.localisation(), config.lidar(), seed + 1, instruments);
   std::mt19937_64 rng(seed + 2);
   ScriptedRobot robot(&world, &lidar, &localiser);
   for (int t = 0; t < trajectories; ++t) {

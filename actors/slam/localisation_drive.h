@@ -22,8 +22,10 @@ struct DriveStep {
 // `visit` once per scan. A trajectory ends at its goal, on a collision, after
 // `max_steps`, or once the estimate is `give_up_error_m` off (the rest says nothing
 // about localisation quality). Returns false with `error` if the map is unusable.
+// `instruments` says what the tool needs from the Localiser beyond the estimate.
 bool DriveLocalisation(const proto::ExperimentConfig& config, const std::string& map_name,
                        int trajectories, uint64_t seed, double give_up_error_m, int max_steps,
+                       const LocaliserInstruments& instruments,
                        const std::function<void(const sim::MapGeometry&, const DriveStep&)>& visit,
                        std::string* error);
 

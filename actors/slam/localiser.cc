@@ -9,9 +9,12 @@
 namespace lsnav::actors::slam {
 
 Localiser::Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar,
-                     uint64_t seed)
+                     uint64_t seed, LocaliserInstruments instruments)
     : options_(options),
       lidar_(lidar),
+      instruments_(instruments),
+      needs_point_to_line_(options.covariance_model() == proto::POINT_TO_LINE ||
+                           options.unobserved_direction_std_m() > 0 || instruments.both_covariance_models),
       matcher_(options.scan_matcher()),
       detector_(options.lost_detector(), options.sigma_m()),
       rng_(seed) {
@@ -41,7 +44,7 @@ LocalisationEstimate Localiser::Reset(const common::Pose2& spawn, const std::vec
   map_updated_ = true;
   detector_.Reset(spawn);
   const MatchResult match = matcher_.Match(points_, spawn);
-  LinearisePointToLine(match.pose);
+  if (needs_point_to_line_) LinearisePointToLine(match.pose);
   return Estimate(match, spawn);
 }
 
@@ -65,24 +68,27 @@ common::Pose2 Localiser::Guess(const common::Pose2& true_pose) {
 
 LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const common::Pose2& true_pose) {
   using Clock = std::chrono::steady_clock;
+  auto now = [this] { return instruments_.timing ? Clock::now() : Clock::time_point(); };
   auto micros = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::micro>(b - a).count();
   };
-  const auto t0 = Clock::now();
+  const auto t0 = now();
   ExtractPoints(scan);
   const common::Pose2 guess = Guess(true_pose);
   MatchResult match = matcher_.Match(points_, guess);
-  const auto t1 = Clock::now();
-  LinearisePointToLine(match.pose);
-  match.pose = RemapUnobservedTranslation(guess, match.pose, point_to_line_hessian_, options_.sigma_m(),
-                                          options_.unobserved_direction_std_m());
+  const auto t1 = now();
+  if (needs_point_to_line_) {
+    LinearisePointToLine(match.pose);
+    match.pose = RemapUnobservedTranslation(guess, match.pose, point_to_line_hessian_, options_.sigma_m(),
+                                            options_.unobserved_direction_std_m());
+  }
   estimate_ = match.pose;
   last_true_pose_ = true_pose;
   const LocalisationEstimate estimate = Estimate(match, true_pose);
-  const auto t2 = Clock::now();
+  const auto t2 = now();
   map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);
-  const auto t3 = Clock::now();
-  timing_ = {micros(t0, t1), micros(t1, t2), map_updated_ ? micros(t2, t3) : 0.0};
+  const auto t3 = now();
+  if (instruments_.timing) timing_ = {micros(t0, t1), micros(t1, t2), map_updated_ ? micros(t2, t3) : 0.0};
   return estimate;
 }
 
@@ -92,16 +98,21 @@ void Localiser::LinearisePointToLine(const common::Pose2& pose) {
 }
 
 LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
-  const PoseCovariance map_gradient = CovarianceFromHessian(match.map_gradient_hessian, options_.sigma_m());
-  const PoseCovariance line = CovarianceFromHessian(point_to_line_hessian_, options_.sigma_m());
-
+  const double sigma = options_.sigma_m();
   LocalisationEstimate estimate;
   estimate.pose = options_.pose_source() == proto::GROUND_TRUTH ? true_pose : match.pose;
   estimate.matched_pose = match.pose;
+  if (instruments_.both_covariance_models) {
+    estimate.models = CovarianceModels{CovarianceFromHessian(match.map_gradient_hessian, sigma),
+                                       CovarianceFromHessian(point_to_line_hessian_, sigma)};
+  }
   const bool use_map_gradient = options_.covariance_model() == proto::MAP_GRADIENT;
-  estimate.covariance = use_map_gradient ? map_gradient : line;
-  estimate.map_gradient = map_gradient;
-  estimate.point_to_line = line;
+  if (estimate.models) {
+    estimate.covariance = use_map_gradient ? estimate.models->map_gradient : estimate.models->point_to_line;
+  } else {
+    estimate.covariance = CovarianceFromHessian(use_map_gradient ? match.map_gradient_hessian : point_to_line_hessian_,
+                                                sigma);
+  }
   detector_.Update(estimate.covariance, match.pose);
   estimate.health_signal = detector_.signal();
   estimate.health_score = detector_.score();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -13,6 +14,12 @@
 
 namespace lsnav::actors::slam {
 
+// What tools ask a Localiser for beyond what the agent needs; training asks for neither.
+struct LocaliserInstruments {
+  bool both_covariance_models = false;  // fill LocalisationEstimate::models
+  bool timing = false;                  // fill last_timing() (four clock reads per scan)
+};
+
 // Where the last Update()'s time went, in microseconds.
 struct LocaliserTiming {
   double match_us = 0;
@@ -20,12 +27,17 @@ struct LocaliserTiming {
   double update_us = 0;  // 0 if the map was not updated
 };
 
+// Both covariance models of one scan, for the tools that compare them.
+struct CovarianceModels {
+  PoseCovariance map_gradient;
+  PoseCovariance point_to_line;
+};
+
 struct LocalisationEstimate {
   common::Pose2 pose;             // what the agent is told
   common::Pose2 matched_pose;     // the scan matcher's estimate (= pose unless GROUND_TRUTH)
   PoseCovariance covariance;      // of the configured covariance_model
-  PoseCovariance map_gradient;    // both models, always, so that tools can compare
-  PoseCovariance point_to_line;   // models and detectors on the same scans
+  std::optional<CovarianceModels> models;  // only with LocaliserInstruments::both_covariance_models
   double health_signal;           // the LOST detector's signal and its decision
   double health_score;
   bool lost;
@@ -33,12 +45,14 @@ struct LocalisationEstimate {
 };
 
 // The robot's only pose estimate: the scan matcher run on every raw scan, plus eq. 7's
-// covariance, and the LOST detector fed from both. With pose_source GROUND_TRUTH the
-// matcher and the detector still run (so the signal is still recorded) but the true pose
-// is reported. Not thread-safe; one per environment.
+// covariance of the configured model (the other only if asked for), and the LOST
+// detector fed from both. With pose_source GROUND_TRUTH the matcher and the detector
+// still run (so the signal is still recorded) but the true pose is reported: this is the
+// one place that substitution happens. Not thread-safe; one per environment.
 class Localiser {
  public:
-  Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar, uint64_t seed);
+  Localiser(const proto::LocalisationOptions& options, const proto::LidarOptions& lidar, uint64_t seed,
+            LocaliserInstruments instruments = {});
 
   // A new episode: a fresh map at the spawn pose (the robot knows where it starts).
   LocalisationEstimate Reset(const common::Pose2& spawn, const std::vector<float>& scan);
@@ -51,6 +65,7 @@ class Localiser {
   const LostDetector& lost_detector() const { return detector_; }
   // Whether the last Update() integrated its scan into the map.
   bool map_updated() const { return map_updated_; }
+  // Zero unless LocaliserInstruments::timing.
   const LocaliserTiming& last_timing() const { return timing_; }
 
  private:
@@ -63,6 +78,8 @@ class Localiser {
 
   const proto::LocalisationOptions options_;
   const proto::LidarOptions lidar_;
+  const LocaliserInstruments instruments_;
+  const bool needs_point_to_line_;  // for the covariance, the remapping or a comparison
   ScanMatcher matcher_;
   LostDetector detector_;
   std::mt19937_64 rng_;

@@ -14,7 +14,7 @@ bool RunScanMatchBenchmark(const proto::ExperimentConfig& config, int scans,
   // Trajectories are driven until enough scans are timed; a lost estimate ends one early.
   for (uint64_t seed = config.seed(); static_cast<int>(total.size()) < scans; ++seed) {
     const bool ok = DriveLocalisation(
-        config, config.simulator().map(), 1, seed, 1.0, scans,
+        config, config.simulator().map(), 1, seed, 1.0, scans, LocaliserInstruments{false, true},
         [&](const sim::MapGeometry& geometry, const DriveStep& step) {
           if (static_cast<int>(total.size()) >= scans) return;
           const LocaliserTiming& t = step.localiser->last_timing();
