@@ -8,10 +8,11 @@ add_library(lsnav_launch STATIC
   launch/actor_reports.cc
   launch/distributed_training.cc
   launch/inprocess_link.cc
-  launch/inprocess_training.cc)
+  launch/inprocess_training.cc
+  launch/notify_pipe.cc)
 target_link_libraries(lsnav_launch PUBLIC lsnav_child_process lsnav_actor lsnav_learner lsnav_common)
 
-lsnav_add_test(launch_test SOURCES launch/actor_reports_test.cc launch/child_process_test.cc
+lsnav_add_test(launch_test SOURCES launch/actor_reports_test.cc launch/child_process_test.cc launch/notify_pipe_test.cc
   LIBS lsnav_launch LABELS sanitize)
 
 # Benchmarks stay out of the production libraries.

@@ -146,7 +146,7 @@ std::unique_ptr<DistributedLearner> DistributedLearner::Create(const proto::Expe
 }
 
 bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int>& signals, double drain_timeout_s,
-                             proto::TrainingSummary* summary, std::string* error) {
+                             const StateSink& on_state, proto::TrainingSummary* summary, std::string* error) {
   Impl& l = *impl_;
   l.start = Clock::now();
   l.run->Start();
@@ -175,6 +175,7 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   l.run->Stop();
   l.state = proto::LearnerStatus::DRAINING;
   l.WriteStatus();
+  if (on_state) on_state(l.state);
   const int signals_at_drain = signals;
   spdlog::info("training stopped at update {}; taking the actors' last sequences", l.run->updates());
   const auto drain_end = Clock::now() + std::chrono::duration<double>(drain_timeout_s);
@@ -187,6 +188,7 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   l.ReleaseEpisodes();
   l.state = proto::LearnerStatus::DONE;
   l.WriteStatus();
+  if (on_state) on_state(l.state);
   if (!l.run->Finish(summary, error)) return false;
   CopyCounts(l.sequences->received(), summary->mutable_sequences_received());
   for (const auto& [key, count] : l.sequences->received_by_session()) {

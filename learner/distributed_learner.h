@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -22,8 +23,10 @@ class DistributedLearner {
   // Trains until the budget is spent or `signals` rises; then drains: training stops, a
   // final checkpoint is written, and sequences are still taken (and counted) until
   // `signals` rises again or `drain_timeout_s` passes. Then writes summary.json.
+  // `on_state` (may be empty) hears each change of state (DRAINING, DONE) as it happens.
+  using StateSink = std::function<void(proto::LearnerStatus::State)>;
   bool Run(const TrainingBudget& budget, const std::atomic<int>& signals, double drain_timeout_s,
-           proto::TrainingSummary* summary, std::string* error);
+           const StateSink& on_state, proto::TrainingSummary* summary, std::string* error);
 
  private:
   struct Impl;

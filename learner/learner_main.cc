@@ -1,10 +1,13 @@
 // lsnav-learner: trains the LSTM-DQN from actors' sequences and broadcasts weights.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "common/cli/command_line.h"
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
   std::string out = "runs/latest", resume;
   lsnav::learner::TrainingBudget budget;
   double drain_timeout = 10;
+  int notify_fd = -1;
   app.add_option("--out", out, "run directory")->capture_default_str();
   app.add_option("--resume", resume, "continue the run in this directory from its checkpoint.pt");
   app.add_option("--minutes", budget.minutes, "wall-clock budget")->check(CLI::PositiveNumber)->capture_default_str();
@@ -43,6 +47,8 @@ int main(int argc, char** argv) {
   app.add_option("--drain-timeout", drain_timeout, "seconds to keep taking sequences after training stops")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--notify-fd", notify_fd, "write each change of state (DRAINING, DONE) as a line to this descriptor")
+      ->check(CLI::NonNegativeNumber);
   const int parse_code = lsnav::common::ParseCommandLine(&app, argc, argv);
   if (parse_code >= 0) return parse_code;
 
@@ -64,7 +70,13 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   auto learner = lsnav::learner::DistributedLearner::Create(config, out, !resume.empty(), &error);
   lsnav::proto::TrainingSummary summary;
-  if (learner == nullptr || !learner->Run(budget, g_signals, drain_timeout, &summary, &error)) {
+  // A launcher waits on this instead of reading status.json.
+  auto notify = [notify_fd](lsnav::proto::LearnerStatus::State state) {
+    if (notify_fd < 0) return;
+    const std::string line = lsnav::proto::LearnerStatus::State_Name(state) + "\n";
+    if (::write(notify_fd, line.data(), line.size()) < 0) spdlog::warn("--notify-fd {}: {}", notify_fd, std::strerror(errno));
+  };
+  if (learner == nullptr || !learner->Run(budget, g_signals, drain_timeout, notify, &summary, &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }

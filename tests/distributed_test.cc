@@ -21,6 +21,7 @@
 #include "common/math/wall_clock.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/hostile_peer.h"
+#include "common/transport/schema_version.h"
 #include "common/transport/sequence_channel.h"
 #include "common/transport/transport_test_util.h"
 #include "lsnav/proto/bench.pb.h"
@@ -364,7 +365,7 @@ TEST_F(Distributed, AHostilePeerCannotCrashPoisonStallOrFakeATrainingRun) {
   const uint64_t own_session = 0xbad5e55;
   uint64_t number = 1;
   auto header = [&](uint32_t actor, uint64_t session, uint64_t n) {
-    return common::HostilePeer::SequenceHeader{experiment, 1, shape.layout_hash, actor, session, n};
+    return common::HostilePeer::SequenceHeader{experiment, common::kSchemaVersion, shape.layout_hash, actor, session, n};
   };
   // 1. An action out of range, 2. a reward of 3e38, and a priority that would pin sampling.
   common::Sequence bad_action = honest_looking();

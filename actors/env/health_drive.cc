@@ -40,7 +40,7 @@ class Recorder {
     dataset_->configured_scores.push_back(estimate.health_score);
     for (size_t c = 0; c < detectors_.size(); ++c) {
       const bool map_gradient = candidates_[c].covariance_model == proto::MAP_GRADIENT;
-      detectors_[c].Update(map_gradient ? estimate.models->map_gradient : estimate.models->point_to_line,
+      detectors_[c].Update(map_gradient ? estimate.models.value().map_gradient : estimate.models.value().point_to_line,
                            estimate.matched_pose);
       dataset_->candidate_scores[c].push_back(detectors_[c].score());
     }
@@ -92,7 +92,7 @@ bool DriveScripted(const proto::ExperimentConfig& config, const std::string& map
 
 bool DrivePolicy(const proto::ExperimentConfig& config, const std::shared_ptr<const NavMap>& map, Policy* policy,
                  const HealthDriveOptions& o, uint64_t seed, Recorder* recorder) {
-  NavEnv env(config, map, seed);
+  NavEnv env(config, map, seed, slam::LocaliserInstruments{true, false});  // the candidates need both models
   bool new_trajectory = false;
   env.set_scan_observer([&](const common::Pose2& truth, const slam::LocalisationEstimate& estimate) {
     if (new_trajectory) recorder->Begin(truth);

@@ -141,8 +141,8 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
     step.position_error = (truth.position() - estimate.pose.position()).norm();
     step.heading_error = std::abs(common::NormalizeAngle(truth.theta - estimate.pose.theta));
     step.log10_det = estimate.covariance.log10_det;
-    step.log10_det_map_gradient = estimate.models->map_gradient.log10_det;
-    step.log10_det_point_to_line = estimate.models->point_to_line.log10_det;
+    step.log10_det_map_gradient = estimate.models.value().map_gradient.log10_det;
+    step.log10_det_point_to_line = estimate.models.value().point_to_line.log10_det;
     step.health_score = estimate.health_score;
     step.lost = estimate.lost;
     step.in_corridor = corridor.Contains(truth.position());

@@ -17,7 +17,7 @@ double CpuSeconds(const rusage& usage) {
 }
 
 std::unique_ptr<ChildProcess> ChildProcess::Spawn(const std::string& name, const std::vector<std::string>& argv,
-                                                  const std::string& log_path, std::string* error) {
+                                                  const std::string& log_path, std::string* error, int inherit_fd) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -39,6 +39,9 @@ std::unique_ptr<ChildProcess> ChildProcess::Spawn(const std::string& name, const
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, STDOUT_FILENO);
     if (log >= 0) ::dup2(log, STDERR_FILENO);
+    // dup2 clears close-on-exec on the copy; a descriptor that already is 3 keeps its flag.
+    if (inherit_fd == 3) ::fcntl(3, F_SETFD, 0);
+    if (inherit_fd >= 0 && inherit_fd != 3) ::dup2(inherit_fd, 3);
     ::execv(args[0], args.data());
     ::_exit(127);
   }

@@ -19,8 +19,9 @@ class ChildProcess {
  public:
   // Runs argv[0] with `argv`. Its stderr goes to `log_path` (appended) unless that is
   // empty; its stdout to /dev/null, as everything it reports is written to files.
+  // `inherit_fd`, if not -1, is handed to it as descriptor 3 (a pipe it reports on).
   static std::unique_ptr<ChildProcess> Spawn(const std::string& name, const std::vector<std::string>& argv,
-                                             const std::string& log_path, std::string* error);
+                                             const std::string& log_path, std::string* error, int inherit_fd = -1);
   ~ChildProcess();  // kills a child still running
   const std::string& name() const { return name_; }
   pid_t pid() const { return pid_; }

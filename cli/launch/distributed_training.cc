@@ -6,10 +6,10 @@
 
 #include <csignal>
 #include <filesystem>
-#include <thread>
 
 #include "cli/launch/actor_reports.h"
 #include "cli/launch/child_process.h"
+#include "cli/launch/notify_pipe.h"
 #include "common/cli/json_output.h"
 #include "common/io/output_file.h"
 
@@ -19,6 +19,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kActorStopSeconds = 10;
 constexpr double kLearnerStopSeconds = 60;
+constexpr auto kSupervisionPeriod = std::chrono::milliseconds(100);
 
 // The lsnav-learner and lsnav-actor built beside this executable.
 std::string SiblingBinary(const std::string& name) {
@@ -50,7 +51,6 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   google::protobuf::TextFormat::PrintToString(config, &text);
   const std::string config_path = dir + "/config.textproto";
   if (!common::WriteFileAtomically(config_path, text, error)) return false;
-  std::filesystem::remove(dir + "/status.json", ec);
 
   const auto start = Clock::now();
   std::vector<std::string> learner_args = {SiblingBinary("lsnav-learner"), "--config", config_path, "--out", dir,
@@ -60,9 +60,13 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   if (options.budget.target_success_rate > 0) {
     learner_args.insert(learner_args.end(), {"--target-success", std::to_string(options.budget.target_success_rate)});
   }
+  auto learner_state = NotifyPipe::Create(error);
+  if (learner_state == nullptr) return false;
+  learner_args.insert(learner_args.end(), {"--notify-fd", "3"});
   auto learner = ChildProcess::Spawn("learner", learner_args, options.learner_log_to_file ? dir + "/learner.log" : "",
-                                     error);
+                                     error, learner_state->write_fd());
   if (learner == nullptr) return false;
+  learner_state->CloseWriteEnd();
   std::vector<std::unique_ptr<ChildProcess>> actors;
   for (int i = 0; i < options.actors; ++i) {
     auto actor = ChildProcess::Spawn(
@@ -80,9 +84,10 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   bool failed = false;
   std::vector<bool> reported(actors.size(), false);
   while (true) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    proto::LearnerStatus status;
-    if (common::ReadJsonFile(dir + "/status.json", &status) && status.state() != proto::LearnerStatus::TRAINING) break;
+    // The learner says when it stops training; children and signals are looked at in between.
+    std::string state;
+    if (learner_state->NextLine(kSupervisionPeriod, &state) && state != "TRAINING") break;
+    if (learner_state->ended()) learner->WaitFor(0.1);  // it is exiting: reap it below, without spinning
     if (stop) {
       spdlog::info("stopping: forwarding the signal to the learner and the actors");
       learner->Signal(SIGTERM);

@@ -1,6 +1,7 @@
 #include "common/transport/dds_participant.h"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
@@ -53,10 +54,20 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
     for (const std::string& address : options.udp_interfaces()) udp->interfaceWhiteList.push_back(address);
     qos.transport().user_transports.push_back(udp);
   }
-  // Fast DDS 2.9 turns a simple-discovery participant into a client of the servers named
-  // in ROS_DISCOVERY_SERVER; setting it here keeps the server's GUID convention in Fast
-  // DDS's hands. (Where multicast is blocked, e.g. between some hosts.)
-  if (!options.discovery_server().empty()) setenv("ROS_DISCOVERY_SERVER", options.discovery_server().c_str(), 1);
+  // A client of the discovery servers named (where multicast does not pass), set on this
+  // participant's QoS rather than through the process-wide ROS_DISCOVERY_SERVER. Fast
+  // DDS's own parser of that variable's format reads the list, so a server's position
+  // in it is its id and its GUID prefix is the one `fastdds discovery -i ID` uses.
+  if (!options.discovery_server().empty()) {
+    eprosima::fastdds::rtps::RemoteServerList_t servers;
+    if (!eprosima::fastdds::rtps::load_environment_server_info(options.discovery_server(), servers)) {
+      *error = "transport.discovery_server: Fast DDS cannot use '" + options.discovery_server() +
+               "' (host:port[;host:port...])";
+      return nullptr;
+    }
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers = servers;
+  }
   auto entities = std::make_unique<Entities>();
   // A random participant id rather than the lowest free one: a process restarted after
   // SIGKILL would otherwise take the dead one's id and its shared-memory port, which the

@@ -59,9 +59,7 @@ bool EpisodeStatsPublisher::Publish(const proto::EpisodeRecord& r) {
   s.schema_version(kSchemaVersion);
   s.actor_id(impl_->actor_id);
   s.session(impl_->session);
-  s.policy_version(r.policy_version());
-  FillEpisodeRecord(r, &s);
-  return impl_->writer->write(&s);
+  return FillEpisodeRecord(r, &s) && impl_->writer->write(&s);
 }
 
 int EpisodeStatsPublisher::matched() const {
@@ -83,25 +81,11 @@ struct EpisodeStatsSubscriber::Impl : public dds::DataReaderListener {
     const std::string who = "actor " + std::to_string(s.actor_id());
     if (s.experiment_id() != experiment_id) return rejections.Reject("experiment_id", who);
     if (s.schema_version() != kSchemaVersion) return rejections.Reject("schema_version", who);
-    if (s.map_name().size() > limits.max_name_chars || s.scenario().size() > limits.max_name_chars) {
-      return rejections.Reject("map", who);  // before copying it anywhere
-    }
+    // Bounded by the type (MAX_EPISODE_RECORD_BYTES), then checked field by field.
     proto::EpisodeRecord r;
-    r.set_map(s.map_name());
-    r.set_scenario(s.scenario());
-    r.set_seed(s.seed());
-    r.set_outcome(static_cast<proto::Outcome>(std::min<uint32_t>(s.outcome(), 1u << 20)));
-    r.set_steps(static_cast<int32_t>(std::min<uint32_t>(s.steps(), INT32_MAX)));
-    r.set_episode_return(s.episode_return());
-    r.set_path_length_m(s.path_length_m());
-    r.set_shortest_path_m(s.shortest_path_m());
-    r.set_spl(s.spl());
-    r.set_max_log10_det(s.max_log10_det());
-    r.set_mean_log10_det(s.mean_log10_det());
-    r.set_unsafe_steps(static_cast<int32_t>(std::min<uint32_t>(s.unsafe_steps(), INT32_MAX)));
-    r.set_entered_unsafe(s.entered_unsafe());
-    r.set_final_position_error_m(s.final_position_error_m());
-    r.set_policy_version(s.policy_version());
+    if (!r.ParseFromArray(s.record().data(), static_cast<int>(s.record().size()))) {
+      return rejections.Reject("record", who);
+    }
     if (const char* field = EpisodeRejection(r, limits)) return rejections.Reject(field, who);
     sink(EpisodeOrigin{s.actor_id(), s.session(), participant}, r);
   }

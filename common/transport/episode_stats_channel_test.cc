@@ -24,6 +24,7 @@ proto::EpisodeRecord Record(proto::Outcome outcome, int steps) {
   r.set_episode_return(12.5);
   r.set_path_length_m(3.25);
   r.set_shortest_path_m(3.0);
+  r.set_max_health_signal(0.07);  // a field the hand-copied sample once did not carry
   r.set_spl(outcome == proto::SUCCESS ? 3.0 / 3.25 : 0.0);
   r.set_max_log10_det(-15.5);
   r.set_mean_log10_det(-17.0);

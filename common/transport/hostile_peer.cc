@@ -6,6 +6,7 @@
 
 #include "common/transport/dds_entities.h"
 #include "common/transport/sample_fields.h"
+#include "common/transport/schema_version.h"
 #include "lsnav/dds/episode_statsPubSubTypes.h"
 #include "lsnav/dds/ingest_progressPubSubTypes.h"
 #include "lsnav/dds/sequencePubSubTypes.h"
@@ -162,7 +163,7 @@ bool HostilePeer::SendWeights(const std::string& experiment_id, uint64_t layout_
                               uint64_t version, const std::vector<float>& values) {
   lsnav::dds::Weights w;
   w.experiment_id(experiment_id);
-  w.schema_version(1);
+  w.schema_version(kSchemaVersion);
   w.session(session);
   w.version(version);
   w.layout_hash(layout_hash);
@@ -174,7 +175,7 @@ bool HostilePeer::SendProgress(const std::string& experiment_id, uint64_t learne
                                const std::vector<uint64_t>& actor_sessions, const std::vector<uint64_t>& taken) {
   lsnav::dds::IngestProgress p;
   p.experiment_id(experiment_id);
-  p.schema_version(1);
+  p.schema_version(kSchemaVersion);
   p.learner_session(learner_session);
   p.actor_sessions(actor_sessions);
   p.taken(taken);
@@ -185,11 +186,10 @@ bool HostilePeer::SendEpisode(const std::string& experiment_id, uint32_t actor_i
                               const proto::EpisodeRecord& r) {
   lsnav::dds::EpisodeStats s;
   s.experiment_id(experiment_id);
-  s.schema_version(1);
+  s.schema_version(kSchemaVersion);
   s.actor_id(actor_id);
   s.session(session);
-  FillEpisodeRecord(r, &s);
-  return impl_->episodes->write(&s);
+  return FillEpisodeRecord(r, &s) && impl_->episodes->write(&s);
 }
 
 bool HostilePeer::SendRawSequence(const std::vector<uint8_t>& cdr) {

@@ -4,6 +4,7 @@
 // filled in one place for every writer of them (the channels and the test peer).
 #include "common/rl/sequence.h"
 #include "lsnav/dds/episode_stats.h"
+#include "lsnav/dds/sample_limits.h"
 #include "lsnav/dds/sequence.h"
 #include "lsnav/proto/episode.pb.h"
 
@@ -24,22 +25,12 @@ inline void FillSequenceBody(const Sequence& s, lsnav::dds::SequenceSample* samp
   sample->priority(s.priority);
 }
 
-// The record's fields (map name to final error) into `sample`.
-inline void FillEpisodeRecord(const proto::EpisodeRecord& r, lsnav::dds::EpisodeStats* sample) {
-  sample->map_name(r.map());
-  sample->scenario(r.scenario());
-  sample->seed(r.seed());
-  sample->outcome(static_cast<uint32_t>(r.outcome()));
-  sample->steps(static_cast<uint32_t>(r.steps()));
-  sample->episode_return(r.episode_return());
-  sample->path_length_m(r.path_length_m());
-  sample->shortest_path_m(r.shortest_path_m());
-  sample->spl(r.spl());
-  sample->max_log10_det(r.max_log10_det());
-  sample->mean_log10_det(r.mean_log10_det());
-  sample->unsafe_steps(static_cast<uint32_t>(r.unsafe_steps()));
-  sample->entered_unsafe(r.entered_unsafe());
-  sample->final_position_error_m(r.final_position_error_m());
+// The record, serialized, into `sample`; false if it is larger than the type allows.
+inline bool FillEpisodeRecord(const proto::EpisodeRecord& r, lsnav::dds::EpisodeStats* sample) {
+  const std::string bytes = r.SerializeAsString();
+  if (bytes.size() > lsnav::dds::MAX_EPISODE_RECORD_BYTES) return false;
+  sample->record(std::vector<uint8_t>(bytes.begin(), bytes.end()));
+  return true;
 }
 
 }  // namespace lsnav::common

@@ -13,5 +13,6 @@ inline constexpr uint32_t kMaxObservationFloats = (kMaxSequenceSteps + 1) * kMax
 inline constexpr uint32_t kMaxLstmUnits = 1024;
 inline constexpr uint32_t kMaxWeights = 4194304;
 inline constexpr uint32_t kMaxActorSessions = 4096;
+inline constexpr uint32_t kMaxEpisodeRecordBytes = 2048;
 
 }  // namespace lsnav::common

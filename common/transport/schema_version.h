@@ -5,6 +5,7 @@
 namespace lsnav::common {
 
 // Every topic's samples carry this; a sample with another is from an incompatible build.
-inline constexpr uint32_t kSchemaVersion = 1;
+// 2: episode records travel as serialized protobuf.
+inline constexpr uint32_t kSchemaVersion = 2;
 
 }  // namespace lsnav::common
