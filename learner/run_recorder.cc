@@ -41,8 +41,7 @@ proto::TrainingSummary SummariseRun(const RunFacts& facts, std::istream& episode
     best = std::max(best, last.Rate(proto::SUCCESS));
     if (seconds_to_90 < 0 && last.Rate(proto::SUCCESS) >= 0.9) seconds_to_90 = t;
   });
-  proto::TrainingSummary s;
-  s.set_experiment_id(facts.experiment_id);
+  proto::TrainingSummary s = facts.counts;
   s.set_map(map.empty() ? facts.configured_map : map);
   s.set_episodes(count);
   s.set_success_rate_last_100(last.Rate(proto::SUCCESS));
@@ -53,14 +52,13 @@ proto::TrainingSummary SummariseRun(const RunFacts& facts, std::istream& episode
   s.set_best_success_rate_last_100(best);
   s.set_seconds_to_90_percent(seconds_to_90);
   s.set_env_steps(steps);
-  s.set_updates(facts.updates);
   s.set_wall_seconds(end);
   const double session = end - facts.clock_offset;
-  const int64_t session_updates = facts.updates - facts.resumed_from_update;
+  const int64_t session_updates = s.updates() - s.resumed_from_update();
   if (session > 0) {
     s.set_env_steps_per_s(session_steps / session);
     s.set_updates_per_s(session_updates / session);
-    s.set_sequences_per_s(facts.sequences_inserted / session);
+    s.set_sequences_per_s(s.sequences_inserted() / session);
   }
   if (facts.first_update_seconds >= 0 && end > facts.first_update_seconds) {
     const double training = end - facts.first_update_seconds;
@@ -68,12 +66,6 @@ proto::TrainingSummary SummariseRun(const RunFacts& facts, std::istream& episode
     s.set_steady_env_steps_per_s(steady_steps / training);
     s.set_steady_updates_per_s((session_updates - 1) / training);  // the first update starts the span
   }
-  s.set_sequences_inserted(facts.sequences_inserted);
-  s.set_mean_policy_lag_updates(facts.mean_policy_lag_updates);
-  s.set_weights_version_final(facts.weights_version_final);
-  s.set_resumed_from_update(facts.resumed_from_update);
-  s.set_skipped_updates(facts.skipped_updates);
-  s.set_weights_withheld(facts.weights_withheld);
   return s;
 }
 

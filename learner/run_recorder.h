@@ -16,18 +16,14 @@ namespace lsnav::learner {
 // What the learner knows at the end of a session, besides the episode records.
 // Times are on the run's clock, which a resumed run continues (clock_offset).
 struct RunFacts {
-  std::string experiment_id;
-  std::string configured_map;      // the map if no record names one
-  double clock_offset = 0;         // where this session's clock started
+  // The learner's own counts, which the summary carries as they are: experiment_id,
+  // updates, resumed_from_update, sequences_inserted (this session),
+  // mean_policy_lag_updates, weights_version_final, skipped_updates, weights_withheld.
+  proto::TrainingSummary counts;
+  std::string configured_map;       // the map if no record names one
+  double clock_offset = 0;          // where this session's clock started
   double first_update_seconds = -1;
   double training_end_seconds = 0;  // when training stopped (a drain after it is not counted)
-  int64_t updates = 0;
-  int64_t resumed_from_update = 0;
-  int64_t sequences_inserted = 0;   // this session
-  double mean_policy_lag_updates = 0;
-  uint64_t weights_version_final = 0;
-  int64_t skipped_updates = 0;
-  int64_t weights_withheld = 0;
 };
 
 // The one formula for summary.json's figures, from the facts and the episodes.jsonl

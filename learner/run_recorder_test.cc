@@ -35,14 +35,13 @@ TEST(SummariseRun, RatesSumToOneTotalsCoverTheRunAndRatesThisSessionsTrainingTim
   records.push_back(Record(proto::SUCCESS, 1000, 205));
   std::istringstream log(Log(records) + "{\"outcome\": \"SUCC");  // and a line cut by a kill
   RunFacts facts;
-  facts.experiment_id = "x";
   facts.configured_map = "unused";
   facts.clock_offset = 100;
   facts.first_update_seconds = 150;
   facts.training_end_seconds = 200;
-  facts.updates = 1500;
-  facts.resumed_from_update = 1000;
-  facts.sequences_inserted = 300;
+  facts.counts.set_updates(1500);
+  facts.counts.set_resumed_from_update(1000);
+  facts.counts.set_sequences_inserted(300);
 
   const proto::TrainingSummary s = SummariseRun(facts, log);
   EXPECT_EQ(s.episodes(), 151);

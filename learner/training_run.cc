@@ -178,20 +178,21 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   Stop();
   if (!s_->trainer.Save(s_->out_dir + "/checkpoint.pt", error)) return false;
   RunFacts facts;
-  facts.experiment_id = s_->config.experiment_id();
   facts.configured_map = s_->config.simulator().map();
   facts.clock_offset = s_->recorder->clock_offset();
   facts.first_update_seconds = s_->first_update_seconds;
   facts.training_end_seconds = s_->training_end_seconds;
-  facts.updates = s_->trainer.updates();
-  facts.resumed_from_update = s_->resumed_from;
-  facts.sequences_inserted = s_->sequences_inserted;
-  if (facts.sequences_inserted > 0) {
-    facts.mean_policy_lag_updates = static_cast<double>(s_->policy_lag_sum) / facts.sequences_inserted;
+  proto::TrainingSummary& c = facts.counts;
+  c.set_experiment_id(s_->config.experiment_id());
+  c.set_updates(s_->trainer.updates());
+  c.set_resumed_from_update(s_->resumed_from);
+  c.set_sequences_inserted(s_->sequences_inserted);
+  if (s_->sequences_inserted > 0) {
+    c.set_mean_policy_lag_updates(static_cast<double>(s_->policy_lag_sum) / s_->sequences_inserted);
   }
-  facts.weights_version_final = s_->weights_version;
-  facts.skipped_updates = s_->skipped_updates;
-  facts.weights_withheld = s_->weights_withheld;
+  c.set_weights_version_final(s_->weights_version);
+  c.set_skipped_updates(s_->skipped_updates);
+  c.set_weights_withheld(s_->weights_withheld);
   return s_->recorder->Finish(facts, summary, error);
 }
 

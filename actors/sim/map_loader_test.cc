@@ -1,5 +1,6 @@
 #include "actors/sim/map_loader.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/temp_path.h"
@@ -30,6 +31,11 @@ const std::string kHeader =
     "walls { polyline { points { x: 1 y: 1 } points { x: 9 y: 1 } points { x: 9 y: 9 } "
     "points { x: 1 y: 9 } closed: true } }\n";
 
+// The map `kHeader + body` is refused with a message containing `fragment`.
+void ExpectLoadError(const std::string& body, const std::string& fragment) {
+  EXPECT_THAT(LoadError(kHeader + body), ::testing::HasSubstr(fragment));
+}
+
 TEST(MapLoader, AllShippedMapsLoad) {
   const std::vector<std::string> names = ShippedMapNames();
   ASSERT_NE(std::find(names.begin(), names.end(), "train"), names.end()) << "configs/maps/ not found";
@@ -44,67 +50,48 @@ TEST(MapLoader, AllShippedMapsLoad) {
 TEST(MapLoader, ValidHeaderLoads) { EXPECT_EQ(LoadError(kHeader), ""); }
 
 TEST(MapLoader, DegenerateSegment) {
-  EXPECT_NE(LoadError(kHeader + "walls { name: \"w\" segment { a { x: 2 y: 2 } b { x: 2 y: 2 } } }")
-                .find(": walls[1] 'w': degenerate segment, both ends at (2, 2)"),
-            std::string::npos);
+  ExpectLoadError("walls { name: \"w\" segment { a { x: 2 y: 2 } b { x: 2 y: 2 } } }", ": walls[1] 'w': degenerate segment, both ends at (2, 2)");
 }
 
 TEST(MapLoader, DegeneratePolylineEdge) {
-  EXPECT_NE(LoadError(kHeader + "walls { polyline { points { x: 2 y: 2 } points { x: 2 y: 2 } } }")
-                .find("walls[1]: degenerate polyline edge 0 at (2, 2)"),
-            std::string::npos);
+  ExpectLoadError("walls { polyline { points { x: 2 y: 2 } points { x: 2 y: 2 } } }", "walls[1]: degenerate polyline edge 0 at (2, 2)");
 }
 
 TEST(MapLoader, DegenerateRectangle) {
-  EXPECT_NE(LoadError(kHeader + "walls { rectangle { min { x: 3 y: 3 } max { x: 2 y: 4 } } }")
-                .find("walls[1]: degenerate rectangle"),
-            std::string::npos);
+  ExpectLoadError("walls { rectangle { min { x: 3 y: 3 } max { x: 2 y: 4 } } }", "walls[1]: degenerate rectangle");
 }
 
 TEST(MapLoader, WallWithoutShape) {
-  EXPECT_NE(LoadError(kHeader + "walls { name: \"empty\" }").find("walls[1] 'empty': has no segment"),
-            std::string::npos);
+  ExpectLoadError("walls { name: \"empty\" }", "walls[1] 'empty': has no segment");
 }
 
 TEST(MapLoader, WallOutsideBounds) {
-  EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y: 2 } b { x: 12 y: 2 } } }")
-                .find("walls[1]: point (12, 2) outside bounds"),
-            std::string::npos);
+  ExpectLoadError("walls { segment { a { x: 2 y: 2 } b { x: 12 y: 2 } } }", "walls[1]: point (12, 2) outside bounds");
 }
 
 TEST(MapLoader, RegionOutsideBounds) {
-  EXPECT_NE(LoadError(kHeader + "regions { name: \"r\" kind: UNSAFE rectangle { min { x: 5 y: 5 } "
-                                "max { x: 11 y: 6 } } }")
-                .find("regions[0] 'r': outside bounds"),
-            std::string::npos);
+  ExpectLoadError("regions { name: \"r\" kind: UNSAFE rectangle { min { x: 5 y: 5 } "
+                                "max { x: 11 y: 6 } } }", "regions[0] 'r': outside bounds");
 }
 
 TEST(MapLoader, RegionWithoutKind) {
-  EXPECT_NE(LoadError(kHeader + "regions { name: \"r\" rectangle { min { x: 5 y: 5 } "
-                                "max { x: 6 y: 6 } } }")
-                .find("regions[0] 'r': kind must be set"),
-            std::string::npos);
+  ExpectLoadError("regions { name: \"r\" rectangle { min { x: 5 y: 5 } "
+                                "max { x: 6 y: 6 } } }", "regions[0] 'r': kind must be set");
 }
 
 TEST(MapLoader, ScenarioStartInsideWall) {
-  EXPECT_NE(LoadError(kHeader + "scenarios { name: \"s\" start { x: 1.05 y: 5 } goal { x: 5 y: 5 } }")
-                .find("scenarios[0] 's': start (1.05, 5) is inside a wall"),
-            std::string::npos);
-  EXPECT_NE(LoadError(kHeader + "walls { rectangle { min { x: 4 y: 4 } max { x: 6 y: 6 } } }\n"
-                                "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 5 y: 5 } }")
-                .find("scenarios[0] 's': goal (5, 5) is inside a wall"),
-            std::string::npos);
+  ExpectLoadError("scenarios { name: \"s\" start { x: 1.05 y: 5 } goal { x: 5 y: 5 } }", "scenarios[0] 's': start (1.05, 5) is inside a wall");
+  ExpectLoadError("walls { rectangle { min { x: 4 y: 4 } max { x: 6 y: 6 } } }\n"
+                                "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 5 y: 5 } }", "scenarios[0] 's': goal (5, 5) is inside a wall");
 }
 
 TEST(MapLoader, ScenarioOutsideBounds) {
-  EXPECT_NE(LoadError(kHeader + "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 50 y: 5 } }")
-                .find("scenarios[0] 's': goal outside bounds"),
-            std::string::npos);
+  ExpectLoadError("scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 50 y: 5 } }", "scenarios[0] 's': goal outside bounds");
 }
 
 TEST(MapLoader, DuplicateScenarioName) {
   const std::string s = "scenarios { name: \"s\" start { x: 2 y: 2 } goal { x: 5 y: 5 } }\n";
-  EXPECT_NE(LoadError(kHeader + s + s).find("scenarios[1] 's': duplicate name"), std::string::npos);
+  ExpectLoadError(s + s, "scenarios[1] 's': duplicate name");
 }
 
 TEST(MapLoader, NonFiniteNumbersAreRejectedByField) {
@@ -139,8 +126,7 @@ TEST(MapLoader, ALongNameIsRejectedInOneShortLine) {
 }
 
 TEST(MapLoader, SyntaxErrorNamesLine) {
-  EXPECT_NE(LoadError(kHeader + "walls { segment { a { x: 2 y 2 } } }").find("bad_map.textproto:4:"),
-            std::string::npos);
+  ExpectLoadError("walls { segment { a { x: 2 y 2 } } }", "bad_map.textproto:4:");
 }
 
 TEST(MapLoader, UnknownMapNameNamesTheFile) {

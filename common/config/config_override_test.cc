@@ -1,11 +1,20 @@
 #include "common/config/config_override.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "lsnav/proto/config.pb.h"
 
 namespace lsnav::common {
 namespace {
+
+// The one-line error of an override that must be refused.
+std::string OverrideError(const std::string& override_arg) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(ApplyOverride(override_arg, &config, &error)) << override_arg;
+  return error;
+}
 
 TEST(ConfigOverride, SetsNestedScalarAndKeepsSiblings) {
   proto::ExperimentConfig config;
@@ -46,31 +55,19 @@ TEST(ConfigOverride, ARepeatedStringTakesOneBareValueOrAList) {
 }
 
 TEST(ConfigOverride, UnknownFieldIsNamed) {
-  proto::ExperimentConfig config;
-  std::string error;
-  EXPECT_FALSE(ApplyOverride("env.rewards.r_lost=1", &config, &error));
-  EXPECT_EQ(error, "--set env.rewards.r_lost=1: env.rewards: no such field in lsnav.proto.EnvOptions");
+  EXPECT_EQ(OverrideError("env.rewards.r_lost=1"), "--set env.rewards.r_lost=1: env.rewards: no such field in lsnav.proto.EnvOptions");
 }
 
 TEST(ConfigOverride, BadValueIsReported) {
-  proto::ExperimentConfig config;
-  std::string error;
-  EXPECT_FALSE(ApplyOverride("env.reward.r_lost=lots", &config, &error));
-  EXPECT_NE(error.find("bad value 'lots' for env.reward.r_lost"), std::string::npos) << error;
+  EXPECT_THAT(OverrideError("env.reward.r_lost=lots"), ::testing::HasSubstr("bad value 'lots' for env.reward.r_lost"));
 }
 
 TEST(ConfigOverride, MissingEqualsIsReported) {
-  proto::ExperimentConfig config;
-  std::string error;
-  EXPECT_FALSE(ApplyOverride("env.reward.r_lost", &config, &error));
-  EXPECT_EQ(error, "--set env.reward.r_lost: expected field.path=value");
+  EXPECT_EQ(OverrideError("env.reward.r_lost"), "--set env.reward.r_lost: expected field.path=value");
 }
 
 TEST(ConfigOverride, CannotDescendIntoScalar) {
-  proto::ExperimentConfig config;
-  std::string error;
-  EXPECT_FALSE(ApplyOverride("seed.x=1", &config, &error));
-  EXPECT_NE(error.find("seed is not a message"), std::string::npos) << error;
+  EXPECT_THAT(OverrideError("seed.x=1"), ::testing::HasSubstr("seed is not a message"));
 }
 
 }  // namespace
