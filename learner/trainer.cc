@@ -20,6 +20,8 @@ struct Batch {
   torch::Tensor h0, c0;        // [1, B, H]
   std::vector<float> rewards, discounts, valid;  // [L * B], time-major
   std::vector<float> weights;                    // [B]
+  std::vector<bool> starts_episode;              // [B]
+  torch::Tensor starts;                          // [B] float, 1 where the sequence starts its episode
 };
 
 Batch ToBatch(const std::vector<SampledSequence>& samples, int hidden) {
@@ -52,7 +54,10 @@ Batch ToBatch(const std::vector<SampledSequence>& samples, int hidden) {
       out.c0[0][b].copy_(torch::from_blob(const_cast<float*>(s.initial_c.data()), {hidden}));
     }
     out.weights.push_back(static_cast<float>(samples[b].weight));
+    out.starts_episode.push_back(s.starts_episode);
   }
+  out.starts = torch::empty({batch});
+  for (int b = 0; b < batch; ++b) out.starts[b] = out.starts_episode[b] ? 1.0f : 0.0f;
   return out;
 }
 
@@ -88,50 +93,78 @@ Trainer::Trainer(const proto::ExperimentConfig& config, uint64_t seed)
 
 Trainer::~Trainer() = default;
 
-UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::vector<double>* priorities) {
+struct Trainer::ForwardPass {
+  torch::Tensor q;  // [steps + 1, B, A], online, with gradient
+  std::vector<float> targets, trained;  // [steps * B]
+  Batch batch;
+  int steps = 0;
+};
+
+Trainer::ForwardPass Trainer::Forward(const std::vector<SampledSequence>& samples) const {
   const auto& learner = config_.learner();
   const auto& replay = config_.replay();
   const int hidden = config_.network().recurrent() ? config_.network().lstm_hidden_size() : 0;
-  const Batch batch = ToBatch(samples, hidden);
+  ForwardPass pass;
+  pass.batch = ToBatch(samples, hidden);
+  const Batch& batch = pass.batch;
   const int b = static_cast<int>(samples.size());
-  const int burn_in = replay.burn_in();
-  const int steps = samples[0].sequence.length - burn_in;  // trained steps
+  const int steps = pass.steps = samples[0].sequence.length;
+  const int burn_in = std::min(replay.burn_in(), steps);
+  const int actions = config_.network().num_actions();
 
-  QNetworkImpl::State online_state{batch.h0, batch.c0}, target_state{batch.h0, batch.c0};
-  const torch::Tensor observations = batch.observations.slice(0, burn_in);
+  // The online network over all steps. The burn-in steps keep their gradient only for
+  // sequences that start their episode (TrainedSteps); for the others the state after
+  // them is detached, as R2D2 burns in without a gradient.
+  const QNetworkImpl::State initial(batch.h0, batch.c0);
+  torch::Tensor& q = pass.q;
   if (burn_in > 0) {
-    torch::NoGradGuard no_grad;
-    const torch::Tensor warm = batch.observations.slice(0, 0, burn_in);
-    online_state = std::get<1>(model_->online->forward(warm, online_state));
-    target_state = std::get<1>(model_->target->forward(warm, target_state));
+    const auto [q_warm, state] = model_->online->forward(batch.observations.slice(0, 0, burn_in), initial);
+    const torch::Tensor keep = batch.starts.view({1, b, 1});
+    auto mix = [&keep](const torch::Tensor& x) { return x * keep + x.detach() * (1 - keep); };
+    const QNetworkImpl::State warmed(mix(std::get<0>(state)), mix(std::get<1>(state)));
+    q = torch::cat({q_warm, std::get<0>(model_->online->forward(batch.observations.slice(0, burn_in), warmed))}, 0);
+  } else {
+    q = std::get<0>(model_->online->forward(batch.observations, initial));
   }
-  const torch::Tensor q = std::get<0>(model_->online->forward(observations, online_state));  // [steps + 1, B, A]
-  std::vector<float> bootstrap(static_cast<size_t>(steps + 1) * b);
+  std::vector<float> bootstrap;
   {
     torch::NoGradGuard no_grad;
-    const torch::Tensor q_target = std::get<0>(model_->target->forward(observations, target_state));
-    const torch::Tensor best = learner.double_dqn() ? q.argmax(2, true) : q_target.argmax(2, true);
-    const torch::Tensor values = q_target.gather(2, best).squeeze(2).contiguous();
-    const float* v = values.data_ptr<float>();
-    for (size_t i = 0; i < bootstrap.size(); ++i) {
-      bootstrap[i] = learner.value_rescaling() ? UnrescaleValue(v[i], learner.value_rescaling_epsilon()) : v[i];
+    const torch::Tensor q_target = std::get<0>(model_->target->forward(batch.observations, initial)).contiguous();
+    const torch::Tensor q_online = q.detach().contiguous();
+    bootstrap = BootstrapValues(q_online.data_ptr<float>(), q_target.data_ptr<float>(), steps + 1, b, actions,
+                                learner.double_dqn());
+    if (learner.value_rescaling()) {
+      for (float& v : bootstrap) v = UnrescaleValue(v, learner.value_rescaling_epsilon());
     }
   }
-  const auto tail = [&](const std::vector<float>& v) {
-    return std::vector<float>(v.begin() + static_cast<size_t>(burn_in) * b, v.end());
-  };
-  std::vector<float> targets = NStepTargets(tail(batch.rewards), tail(batch.discounts), bootstrap, steps, b,
-                                            replay.n_step(), learner.gamma());
+  pass.targets = NStepTargets(batch.rewards, batch.discounts, batch.valid, bootstrap, steps, b, replay.n_step(),
+                              learner.gamma());
   if (learner.value_rescaling()) {
-    for (float& t : targets) t = RescaleValue(t, learner.value_rescaling_epsilon());
+    for (float& t : pass.targets) t = RescaleValue(t, learner.value_rescaling_epsilon());
   }
-  const std::vector<float> valid = tail(batch.valid);
-  const torch::Tensor target_tensor = torch::from_blob(targets.data(), {steps, b}).clone();
-  const torch::Tensor mask = torch::from_blob(const_cast<float*>(valid.data()), {steps, b}).clone();
+  pass.trained = TrainedSteps(batch.valid, batch.starts_episode, steps, b, burn_in);
+  return pass;
+}
+
+Trainer::Targets Trainer::TargetsFor(const std::vector<SampledSequence>& batch) const {
+  torch::NoGradGuard no_grad;
+  const ForwardPass pass = Forward(batch);
+  return {pass.targets, pass.trained};
+}
+
+UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::vector<double>* priorities) {
+  const auto& learner = config_.learner();
+  const auto& replay = config_.replay();
+  ForwardPass pass = Forward(samples);
+  const Batch& batch = pass.batch;
+  const torch::Tensor& q = pass.q;
+  const int b = static_cast<int>(samples.size());
+  const int steps = pass.steps;
+  const torch::Tensor target_tensor = torch::from_blob(pass.targets.data(), {steps, b}).clone();
+  const torch::Tensor mask = torch::from_blob(pass.trained.data(), {steps, b}).clone();
   const torch::Tensor weights = torch::from_blob(const_cast<float*>(batch.weights.data()), {1, b}).clone();
 
-  const torch::Tensor taken =
-      q.slice(0, 0, steps).gather(2, batch.actions.slice(0, burn_in).unsqueeze(2)).squeeze(2);  // [steps, B]
+  const torch::Tensor taken = q.slice(0, 0, steps).gather(2, batch.actions.unsqueeze(2)).squeeze(2);  // [steps, B]
   const torch::Tensor td = target_tensor - taken;
   const torch::Tensor huber =
       torch::nn::functional::huber_loss(taken, target_tensor, torch::nn::functional::HuberLossFuncOptions().reduction(torch::kNone));
@@ -153,7 +186,7 @@ UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::ve
   ++updates_;
   if (updates_ % learner.target_update_period() == 0) model_->target->FromFlat(layout_, model_->online->ToFlat(layout_));
 
-  // Priorities from |delta| over each sequence's valid trained steps.
+  // Priorities from |delta| over each sequence's trained steps.
   const torch::Tensor abs_td = (td.detach().abs() * mask).contiguous();
   const auto a = abs_td.accessor<float, 2>();
   const auto m = mask.accessor<float, 2>();
@@ -180,6 +213,11 @@ UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::ve
 }
 
 std::vector<float> Trainer::OnlineWeights() const { return model_->online->ToFlat(layout_); }
+
+void Trainer::SetWeights(const std::vector<float>& online, const std::vector<float>& target) {
+  model_->online->FromFlat(layout_, online);
+  model_->target->FromFlat(layout_, target);
+}
 
 std::vector<float> Trainer::QValues(const std::vector<float>& observations, int steps) const {
   torch::NoGradGuard no_grad;

@@ -34,7 +34,18 @@ class Trainer {
   // and is counted in skipped_updates(): one bad batch must not turn every weight NaN.
   UpdateStats Update(const std::vector<SampledSequence>& batch, std::vector<double>* priorities);
 
+  // The targets and the trained-step mask (time-major [t * batch + b]) that Update would
+  // use for this batch, computed by the same code, without updating anything.
+  struct Targets {
+    std::vector<float> values;
+    std::vector<float> trained;  // 1 for a step the loss counts, 0 for burn-in and padding
+  };
+  Targets TargetsFor(const std::vector<SampledSequence>& batch) const;
+
   std::vector<float> OnlineWeights() const;
+  // Replaces both networks' weights (flat, in layout() order): an initial model, or a
+  // test that must know the networks' Q-values.
+  void SetWeights(const std::vector<float>& online, const std::vector<float>& target);
   const common::NetworkLayout& layout() const { return layout_; }
   int64_t updates() const { return updates_; }
   int64_t skipped_updates() const { return skipped_updates_; }
@@ -50,6 +61,9 @@ class Trainer {
 
  private:
   struct Model;
+  struct ForwardPass;
+  // The online Q-values (with their gradient), the targets and the mask for a batch.
+  ForwardPass Forward(const std::vector<SampledSequence>& samples) const;
   const proto::ExperimentConfig config_;
   const common::NetworkLayout layout_;
   std::unique_ptr<Model> model_;

@@ -23,6 +23,9 @@ struct Sequence {
   std::vector<float> initial_c;
   uint32_t actor_id = 0;
   uint64_t policy_version = 0;
+  // The sequence begins its episode, so initial_h/c are the episode's own initial state,
+  // not a stale stored one: the learner trains its first steps instead of burning them in.
+  bool starts_episode = false;
   float priority = -1;  // < 0: let the learner assign its running maximum
 
   const float* observation(int t) const { return observations.data() + static_cast<size_t>(t) * observation_size; }

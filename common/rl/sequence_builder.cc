@@ -47,6 +47,7 @@ void SequenceBuilder::EmitFrom(size_t first, size_t count) {
   s.observation_size = observation_size_;
   s.actor_id = actor_id_;
   s.policy_version = policy_version_;
+  s.starts_episode = first == 0;
   s.observations.assign(static_cast<size_t>(length_ + 1) * observation_size_, 0.0f);
   s.actions.assign(length_, 0);
   s.rewards.assign(length_, 0.0f);

@@ -23,6 +23,7 @@ inline void FillSequenceBody(const Sequence& s, lsnav::dds::SequenceSample* samp
   sample->initial_h(s.initial_h);
   sample->initial_c(s.initial_c);
   sample->priority(s.priority);
+  sample->starts_episode(s.starts_episode);
 }
 
 // The record, serialized, into `sample`; false if it is larger than the type allows.

@@ -249,6 +249,7 @@ struct SequenceSubscriber::Impl {
     out->actor_id = s.actor_id();
     out->policy_version = s.policy_version();
     out->priority = s.priority();
+    out->starts_episode = s.starts_episode();
   }
 
   // Tells the actors what has been taken, at most every kProgressMinPeriod, and every
