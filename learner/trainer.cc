@@ -112,17 +112,30 @@ Trainer::ForwardPass Trainer::Forward(const std::vector<SampledSequence>& sample
   const int burn_in = std::min(replay.burn_in(), steps);
   const int actions = config_.network().num_actions();
 
-  // The online network over all steps. The burn-in steps keep their gradient only for
-  // sequences that start their episode (TrainedSteps); for the others the state after
-  // them is detached, as R2D2 burns in without a gradient.
+  // The online network over all steps. Burn-in warms the state without a gradient, as
+  // in R2D2, except for the sequences that start their episode (TrainedSteps), which are
+  // run through their first steps again with it: only those few pay for the backward
+  // pass through the burn-in (a batch-wide one cost a fifth of the updates per second).
   const QNetworkImpl::State initial(batch.h0, batch.c0);
   torch::Tensor& q = pass.q;
   if (burn_in > 0) {
-    const auto [q_warm, state] = model_->online->forward(batch.observations.slice(0, 0, burn_in), initial);
-    const torch::Tensor keep = batch.starts.view({1, b, 1});
-    auto mix = [&keep](const torch::Tensor& x) { return x * keep + x.detach() * (1 - keep); };
-    const QNetworkImpl::State warmed(mix(std::get<0>(state)), mix(std::get<1>(state)));
-    q = torch::cat({q_warm, std::get<0>(model_->online->forward(batch.observations.slice(0, burn_in), warmed))}, 0);
+    const torch::Tensor warm = batch.observations.slice(0, 0, burn_in);
+    QNetworkImpl::State state;
+    {
+      torch::NoGradGuard no_grad;
+      state = std::get<1>(model_->online->forward(warm, initial));
+    }
+    torch::Tensor q_warm = torch::zeros({burn_in, b, actions});  // masked out where not recomputed
+    const torch::Tensor starting = torch::nonzero(batch.starts).flatten();
+    if (starting.numel() > 0) {
+      const QNetworkImpl::State own(std::get<0>(initial).index_select(1, starting),
+                                    std::get<1>(initial).index_select(1, starting));
+      const auto [q_own, state_own] = model_->online->forward(warm.index_select(1, starting), own);
+      q_warm = q_warm.index_copy(1, starting, q_own);
+      state = QNetworkImpl::State(std::get<0>(state).index_copy(1, starting, std::get<0>(state_own)),
+                                  std::get<1>(state).index_copy(1, starting, std::get<1>(state_own)));
+    }
+    q = torch::cat({q_warm, std::get<0>(model_->online->forward(batch.observations.slice(0, burn_in), state))}, 0);
   } else {
     q = std::get<0>(model_->online->forward(batch.observations, initial));
   }
