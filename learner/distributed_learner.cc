@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
 #include <type_traits>
 #include <thread>
 
@@ -21,6 +22,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kTake = std::chrono::milliseconds(100);
 constexpr auto kLastTake = std::chrono::milliseconds(20);  // a reader quiet this long at the end is empty
+// Actors that are still running (not stopped by a launcher) keep the reader busy: the
+// last take ends after this even if it never goes quiet.
+constexpr auto kLastTakeLimit = std::chrono::seconds(1);
 constexpr size_t kMaxPendingEpisodes = 4096;
 constexpr auto kMaxEpisodeWait = std::chrono::seconds(60);
 
@@ -69,8 +73,11 @@ struct DistributedLearner::Impl {
 
   void Ingest() {
     common::Sequence sequence;
+    std::optional<Clock::time_point> finish_by;
     while (!ingest_done) {
       const bool finishing = ingest_finishing;
+      if (finishing && !finish_by) finish_by = Clock::now() + kLastTakeLimit;
+      if (finishing && Clock::now() >= *finish_by) return;
       if (!sequences->Take(finishing ? kLastTake : kTake, &sequence)) {
         if (finishing) return;  // the reader is empty
         continue;

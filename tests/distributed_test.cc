@@ -210,6 +210,22 @@ TEST_F(Distributed, AKilledActorRestartsActingWithCurrentWeightsWithinTwoSeconds
   ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).env_steps() > 0; }, 5));
 }
 
+// Without a launcher (compose, another host) nobody stops the actors before the learner
+// ends its drain: they keep sending, and the learner must still finish on its own.
+TEST_F(Distributed, ALearnerFinishesItsDrainWhileItsActorsKeepSending) {
+  ChildProcess* learner = Learner({"--updates", "150"});
+  ChildProcess* actor = Actor(0, 1);
+  ASSERT_TRUE(common::WaitFor([&] { return LearnerStatus().state() == proto::LearnerStatus::DRAINING; },
+                              90 * TimeScale()))
+      << Log("learner.log");
+  ASSERT_TRUE(learner->WaitFor(20 * TimeScale())) << "the learner did not finish its drain:\n" << Log("learner.log");
+  EXPECT_TRUE(learner->exited_cleanly()) << learner->DescribeExit() << "\n" << Log("learner.log");
+  EXPECT_TRUE(actor->Running());  // it was sending all along
+  proto::TrainingSummary summary;
+  ASSERT_TRUE(common::ReadJsonFile(dir_ + "/summary.json", &summary));
+  EXPECT_GE(summary.updates(), 150);
+}
+
 TEST_F(Distributed, AKilledLearnerResumesFromItsCheckpointAndServesTheSameActors) {
   ChildProcess* learner = Learner({"--set", "learner.checkpoint_period_s=2"});
   Actor(0, 2);
