@@ -86,7 +86,7 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   while (true) {
     // The learner says when it stops training; children and signals are looked at in between.
     std::string state;
-    if (learner_state->NextLine(kSupervisionPeriod, &state) && state != "TRAINING") break;
+    if (learner_state->NextLine(kSupervisionPeriod, &state) && (state == "DRAINING" || state == "DONE")) break;
     if (learner_state->ended()) learner->WaitFor(0.1);  // it is exiting: reap it below, without spinning
     if (stop) {
       spdlog::info("stopping: forwarding the signal to the learner and the actors");

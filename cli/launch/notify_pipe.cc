@@ -8,6 +8,11 @@
 #include <cstring>
 
 namespace lsnav::cli::launch {
+namespace {
+
+constexpr size_t kMaxLine = 256;
+
+}  // namespace
 
 std::unique_ptr<NotifyPipe> NotifyPipe::Create(std::string* error) {
   int fds[2];
@@ -52,6 +57,8 @@ bool NotifyPipe::NextLine(std::chrono::milliseconds timeout, std::string* line) 
       continue;
     }
     buffer_.append(chunk, static_cast<size_t>(n));
+    // A line longer than any state name is not one: dropped, so the buffer stays bounded.
+    if (buffer_.find('\n') == std::string::npos && buffer_.size() > kMaxLine) buffer_.clear();
   }
 }
 

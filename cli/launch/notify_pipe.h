@@ -18,7 +18,8 @@ class NotifyPipe {
   int write_fd() const { return write_fd_; }
   // Once the child has it: so that the child's exit reads as the end of the pipe.
   void CloseWriteEnd();
-  // Waits up to `timeout` for a whole line (without its newline). False on timeout or
+  // Waits up to `timeout` for a whole line (without its newline); a runaway line of more
+  // than 256 characters is dropped. False on timeout or
   // once the pipe has ended (ended() then says so).
   bool NextLine(std::chrono::milliseconds timeout, std::string* line);
   bool ended() const { return ended_; }

@@ -32,6 +32,23 @@ TEST(NotifyPipe, AChildsLinesArriveWholeAndItsExitEndsThePipe) {
   EXPECT_TRUE(child->WaitFor(5));
 }
 
+TEST(NotifyPipe, ARunawayLineIsDroppedAndTheNextOneStillArrives) {
+  std::string error;
+  auto pipe = NotifyPipe::Create(&error);
+  ASSERT_NE(pipe, nullptr) << error;
+  auto child = ChildProcess::Spawn(
+      "writer", {"/bin/sh", "-c", "head -c 100000 /dev/zero | tr '\\0' x >&3; printf '\\nDONE\\n' >&3"}, "", &error,
+      pipe->write_fd());
+  ASSERT_NE(child, nullptr) << error;
+  pipe->CloseWriteEnd();
+  std::vector<std::string> lines;
+  for (std::string line; pipe->NextLine(5s, &line);) lines.push_back(line);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back(), "DONE");
+  for (const std::string& line : lines) EXPECT_LE(line.size(), 256u);
+  EXPECT_TRUE(child->WaitFor(5));
+}
+
 TEST(NotifyPipe, ATimeoutWithNothingWrittenIsFalseNotEnded) {
   std::string error;
   auto pipe = NotifyPipe::Create(&error);
