@@ -20,7 +20,7 @@ add_library(lsnav_launch_bench STATIC launch/system_benchmark.cc)
 target_link_libraries(lsnav_launch_bench PUBLIC lsnav_launch)
 
 add_executable(lsnav lsnav_main.cc bench_command.cc calibrate_command.cc config_command.cc
-  checkpoint_policy.cc health_drive_flags.cc
+  checkpoint_policy.cc curves_command.cc eval_command.cc health_drive_flags.cc results_command.cc results_report.cc rollout_report.cc
   locdemo_command.cc locmap_command.cc render_command.cc rollout_command.cc train_command.cc)
 target_link_libraries(lsnav PRIVATE lsnav_launch lsnav_launch_bench lsnav_actors_bench lsnav_learner_bench lsnav_common lsnav_actor lsnav_env
                       lsnav_learner lsnav_sim lsnav_slam)

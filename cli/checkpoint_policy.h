@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -8,10 +9,16 @@
 
 namespace lsnav::cli {
 
-// A trained agent from a checkpoint (lsnav train's checkpoint.pt), acting greedily with
-// the actors' Eigen network. `config` must describe the same network (the run's
-// config.textproto does); nullptr and `error` otherwise or if the file is unreadable.
-std::unique_ptr<actors::env::Policy> LoadCheckpointPolicy(const proto::ExperimentConfig& config,
-                                                          const std::string& path, std::string* error);
+struct CheckpointPolicy {
+  std::unique_ptr<actors::env::Policy> policy;
+  std::string commit, config_hash;  // the file's provenance
+};
+
+// A trained agent from a checkpoint.pt or model.pt, acting with the actors' Eigen network
+// in the layout the file names (greedy, or epsilon-greedy with `seed`). Fails with one
+// line if the file is unreadable or if its network does not fit the environment of
+// `config` (the observation size, the number of actions).
+bool LoadCheckpointPolicy(const proto::ExperimentConfig& config, const std::string& path, double epsilon,
+                          uint64_t seed, CheckpointPolicy* loaded, std::string* error);
 
 }  // namespace lsnav::cli

@@ -17,22 +17,21 @@ void HealthDriveFlags::AddTo(CLI::App* app) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   app->add_option("--seed", seed, "seed")->capture_default_str();
   app->add_option("--checkpoint", checkpoint,
-                  "a trained agent's checkpoint.pt: also drive its greedy policy (use its run's --config)");
+                  "a trained agent's checkpoint.pt or model.pt: also drive its greedy policy");
 }
 
 bool HealthDriveFlags::Drive(proto::ExperimentConfig* loaded, std::vector<actors::env::HealthCandidate>* candidates,
                              actors::env::HealthDataset* dataset, std::string* error) const {
   if (!config.Load(loaded, error)) return false;
   *candidates = actors::env::StandardCandidates(loaded->localisation().lost_detector());
-  std::unique_ptr<actors::env::Policy> policy;
+  CheckpointPolicy policy;
   actors::env::HealthDriveOptions options;
   options.drivers = drivers;
   options.trajectories = trajectories;
   options.seed = seed;
   if (!checkpoint.empty()) {
-    policy = LoadCheckpointPolicy(*loaded, checkpoint, error);
-    if (policy == nullptr) return false;
-    options.policy = policy.get();
+    if (!LoadCheckpointPolicy(*loaded, checkpoint, 0, seed, &policy, error)) return false;
+    options.policy = policy.policy.get();
     if (std::find(drivers.begin(), drivers.end(), "policy") == drivers.end()) options.drivers.push_back("policy");
   }
   for (const std::string& map : maps) {

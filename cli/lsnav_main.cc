@@ -6,9 +6,12 @@
 #include "cli/bench_command.h"
 #include "cli/calibrate_command.h"
 #include "cli/config_command.h"
+#include "cli/curves_command.h"
+#include "cli/eval_command.h"
 #include "cli/locdemo_command.h"
 #include "cli/locmap_command.h"
 #include "cli/render_command.h"
+#include "cli/results_command.h"
 #include "cli/rollout_command.h"
 #include "cli/train_command.h"
 #include "common/cli/command_line.h"
@@ -30,7 +33,10 @@ int main(int argc, char** argv) {
   lsnav::cli::AddTrainCommand(&app, &exit_code);
   lsnav::cli::AddConfigCommand(&app, &exit_code);
   lsnav::cli::AddRenderCommand(&app, &exit_code);
+  lsnav::cli::AddCurvesCommand(&app, &exit_code);
   lsnav::cli::AddRolloutCommand(&app, &exit_code);
+  lsnav::cli::AddEvalCommand(&app, &exit_code);
+  lsnav::cli::AddResultsCommand(&app, &exit_code);
   lsnav::cli::AddLocDemoCommand(&app, &exit_code);
   lsnav::cli::AddCalibrateCommand(&app, &exit_code);
   lsnav::cli::AddLocMapCommand(&app, &exit_code);

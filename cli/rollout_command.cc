@@ -5,8 +5,7 @@
 
 #include "actors/env/baseline_policies.h"
 #include "actors/env/rollout.h"
-#include "actors/sim/svg_renderer.h"
-#include "common/io/output_file.h"
+#include "cli/rollout_report.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
 
@@ -45,26 +44,18 @@ int Run(const RolloutFlags& flags) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  if (!flags.svg.empty()) {
-    actors::sim::SvgStyle style;
-    style.goal_tolerance = config.env().goal_tolerance();
-    if (!common::WriteFileAtomically(flags.svg, actors::sim::RenderSvg(map->map(), result.trajectories, style), &error)) {
-      std::fprintf(stderr, "%s\n", error.c_str());
-      return 1;
-    }
+  if (!flags.svg.empty() && !WriteTrajectorySvg(flags.svg, config, *map, result.trajectories, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
   }
   const proto::RolloutSummary& s = result.summary;
   if (flags.json) {
     std::printf("%s\n", common::ToJson(s).c_str());
     return 0;
   }
-  std::printf("%s, %s, pose %s, %d episodes\n", map->map().name().c_str(), flags.policy.c_str(),
-              proto::PoseSource_Name(config.localisation().pose_source()).c_str(), s.episodes());
-  std::printf("  success %5.1f%%  collision %5.1f%%  lost %5.1f%%  false arrival %5.1f%%  timeout %5.1f%%\n",
-              100 * s.rates().success(), 100 * s.rates().collision(), 100 * s.rates().lost(),
-              100 * s.rates().false_arrival(), 100 * s.rates().timeout());
-  std::printf("  SPL %.3f, mean steps %.1f, entered an unsafe region in %.1f%%\n", s.spl(), s.mean_steps(),
-              100 * s.unsafe_entry_rate());
+  PrintRolloutSummary(map->map().name() + ", " + flags.policy + ", pose " +
+                          proto::PoseSource_Name(config.localisation().pose_source()),
+                      s);
   return 0;
 }
 

@@ -6,6 +6,7 @@ add_library(lsnav_common STATIC
   config/data_path.cc
   config/experiment_config.cc
   config/message_sanity.cc
+  config/provenance.cc
   config/text_proto_file.cc
   io/output_file.cc
   logging/process_logger.cc
@@ -20,7 +21,13 @@ add_library(lsnav_common STATIC
   peers/session_tracker.cc
   peers/weights_follower.cc
   plot/line_chart.cc)
-target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(lsnav_common PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+# The commit for results' provenance (config/provenance.h), refreshed at every build.
+add_custom_target(lsnav_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/build_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_commit.h)
+add_dependencies(lsnav_common lsnav_build_commit)
 target_compile_definitions(lsnav_common PRIVATE LSNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI11 Eigen3::Eigen)
 
@@ -45,7 +52,7 @@ lsnav_add_test(transport_test
 
 lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
-          config/experiment_config_test.cc config/message_sanity_test.cc config/text_proto_file_test.cc
+          config/experiment_config_test.cc config/message_sanity_test.cc config/provenance_test.cc config/text_proto_file_test.cc
           io/output_file_test.cc math/statistics_test.cc rl/sequence_builder_test.cc rl/episode_check_test.cc rl/sequence_check_test.cc
-          peers/credit_ledger_test.cc peers/pending_episodes_test.cc peers/session_tracker_test.cc peers/weights_follower_test.cc
+          plot/line_chart_test.cc peers/credit_ledger_test.cc peers/pending_episodes_test.cc peers/session_tracker_test.cc peers/weights_follower_test.cc
   LIBS lsnav_common LABELS sanitize)

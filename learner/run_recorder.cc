@@ -1,35 +1,21 @@
 #include "learner/run_recorder.h"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <algorithm>
 #include <filesystem>
 
 #include "common/cli/json_output.h"
 #include "common/io/output_file.h"
-#include "common/plot/line_chart.h"
+#include "learner/episode_log.h"
+#include "learner/training_curve.h"
 
 namespace lsnav::learner {
-namespace {
-
-// Calls `visit` with each record of an episode log, skipping a line cut by a kill.
-template <typename Visit>
-void ForEachRecord(std::istream& log, Visit visit) {
-  for (std::string line; std::getline(log, line);) {
-    proto::EpisodeRecord record;
-    if (google::protobuf::util::JsonStringToMessage(line, &record).ok()) visit(record);
-  }
-}
-
-}  // namespace
-
 proto::TrainingSummary SummariseRun(const RunFacts& facts, std::istream& episodes) {
   OutcomeWindow last;
   int64_t count = 0, steps = 0, session_steps = 0, steady_steps = 0;
   double best = 0, seconds_to_90 = -1;
   std::string map;
   const double end = facts.training_end_seconds;
-  ForEachRecord(episodes, [&](const proto::EpisodeRecord& record) {
+  ForEachEpisodeRecord(episodes, [&](const proto::EpisodeRecord& record) {
     last.Add(record.outcome());
     ++count;
     steps += record.steps();
@@ -75,7 +61,7 @@ std::unique_ptr<RunRecorder> RunRecorder::Open(const std::string& out_dir, bool 
   const std::string episodes_path = out_dir + "/episodes.jsonl";
   if (resume) {
     std::ifstream records(episodes_path);
-    ForEachRecord(records, [&](const proto::EpisodeRecord& record) {
+    ForEachEpisodeRecord(records, [&](const proto::EpisodeRecord& record) {
       r->window_.Add(record.outcome());
       r->clock_offset_ = std::max(r->clock_offset_, record.wall_seconds());
       ++r->episodes_;
@@ -114,9 +100,6 @@ void RunRecorder::AddProgress(double seconds, int64_t updates, const Window& w) 
     episodes_file_.flush();
   }
   progress_ << seconds << ',' << w.episodes << ',' << updates << ',' << w.success << ',' << w.lost << std::endl;
-  curve_seconds_.push_back(seconds);
-  curve_success_.push_back(w.success);
-  curve_lost_.push_back(w.lost);
 }
 
 bool RunRecorder::Finish(const RunFacts& facts, proto::TrainingSummary* summary, std::string* error) {
@@ -126,13 +109,10 @@ bool RunRecorder::Finish(const RunFacts& facts, proto::TrainingSummary* summary,
   }
   std::ifstream records(out_dir_ + "/episodes.jsonl");  // the rates come from what was written
   *summary = SummariseRun(facts, records);
-  common::LineChart curve("rate over the last 100 episodes", "seconds");
-  curve.AddSeries("success", curve_seconds_, curve_success_, "#2e9e44");
-  curve.AddSeries("lost", curve_seconds_, curve_lost_, "#d62728");
-  curve.AddHorizontal("90%", 0.9, "#000000");
-  return common::WriteFileAtomically(out_dir_ + "/curve.svg",
-                                     common::StackCharts({&curve}, "lsnav training on " + summary->map()), error) &&
-         WriteSummary(*summary, error);
+  std::ifstream again(out_dir_ + "/episodes.jsonl");
+  const std::string svg = RenderTrainingCurves({ReadTrainingCurve(again, summary->experiment_id())},
+                                               "lsnav training on " + summary->map());
+  return common::WriteFileAtomically(out_dir_ + "/curve.svg", svg, error) && WriteSummary(*summary, error);
 }
 
 bool RunRecorder::WriteSummary(const proto::TrainingSummary& summary, std::string* error) const {

@@ -6,7 +6,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <vector>
 
 #include "learner/outcome_window.h"
 #include "lsnav/proto/episode.pb.h"
@@ -48,9 +47,9 @@ class RunRecorder {
   double clock_offset() const { return clock_offset_; }
   void AddEpisode(const proto::EpisodeRecord& record, double seconds);
   Window window() const;
-  // A progress.csv row and a curve point; flushes the episode log (a killed learner keeps it).
+  // A progress.csv row; flushes the episode log (a killed learner keeps it).
   void AddProgress(double seconds, int64_t updates, const Window& window);
-  // curve.svg and summary.json, from SummariseRun over the episode log.
+  // curve.svg (training_curve.h) and summary.json (SummariseRun), from the episode log.
   bool Finish(const RunFacts& facts, proto::TrainingSummary* summary, std::string* error);
   // Rewrites summary.json with what the caller added (counts it alone knows); the figures
   // SummariseRun made are not to be changed.
@@ -67,7 +66,6 @@ class RunRecorder {
   OutcomeWindow window_;
   int64_t episodes_ = 0;
   std::ofstream progress_;  // the progress thread's
-  std::vector<double> curve_seconds_, curve_success_, curve_lost_;
 };
 
 }  // namespace lsnav::learner

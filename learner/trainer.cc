@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/config/provenance.h"
 #include "common/io/output_file.h"
 #include "learner/n_step.h"
 #include "learner/q_network.h"
+#include "learner/torch_error.h"
 
 namespace lsnav::learner {
 namespace {
@@ -59,15 +61,6 @@ Batch ToBatch(const std::vector<SampledSequence>& samples, int hidden) {
   out.starts = torch::empty({batch});
   for (int b = 0; b < batch; ++b) out.starts[b] = out.starts_episode[b] ? 1.0f : 0.0f;
   return out;
-}
-
-// An exception's text as a short single line, for a one-line error.
-std::string OneLine(const std::string& what) {
-  std::string line = what.substr(0, 120);
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return line;
 }
 
 }  // namespace
@@ -240,25 +233,34 @@ std::vector<float> Trainer::QValues(const std::vector<float>& observations, int 
   return std::vector<float>(q.data_ptr<float>(), q.data_ptr<float>() + q.numel());
 }
 
-bool Trainer::Save(const std::string& path, std::string* error) const {
+bool Trainer::Save(const std::string& path, std::string* error) const { return Write(path, true, error); }
+
+bool Trainer::SaveModel(const std::string& path, std::string* error) const { return Write(path, false, error); }
+
+bool Trainer::Write(const std::string& path, bool with_training_state, std::string* error) const {
   const std::string temporary = common::TemporaryPathFor(path);
   try {
     torch::serialize::OutputArchive archive;
-    torch::serialize::OutputArchive online, target, optimizer;
+    torch::serialize::OutputArchive online;
     model_->online->save(online);
-    model_->target->save(target);
-    model_->optimizer.save(optimizer);
     archive.write("online", online);
-    archive.write("target", target);
-    archive.write("optimizer", optimizer);
-    archive.write("updates", torch::tensor(updates_));
     archive.write("layout_hash", torch::tensor(static_cast<int64_t>(layout_.hash())));
     std::string config_text;
     google::protobuf::TextFormat::PrintToString(config_, &config_text);
     archive.write("config", c10::IValue(config_text));
+    archive.write("commit", c10::IValue(common::BuildCommit()));
+    archive.write("config_hash", c10::IValue(common::ConfigHash(config_)));
+    if (with_training_state) {
+      torch::serialize::OutputArchive target, optimizer;
+      model_->target->save(target);
+      model_->optimizer.save(optimizer);
+      archive.write("target", target);
+      archive.write("optimizer", optimizer);
+      archive.write("updates", torch::tensor(updates_));
+    }
     archive.save_to(temporary);
   } catch (const c10::Error& e) {
-    *error = path + ": cannot write checkpoint (" + e.what_without_backtrace() + ")";
+    *error = path + ": cannot write checkpoint (" + OneLine(e.what_without_backtrace()) + ")";
     return false;
   }
   return common::CommitFile(temporary, path, error);

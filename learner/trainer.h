@@ -55,6 +55,10 @@ class Trainer {
   // line naming the file and the problem (unreadable, corrupt, another layout).
   bool Save(const std::string& path, std::string* error) const;
   bool Load(const std::string& path, std::string* error);
+  // model.pt: the online network, its layout and the config only, about a fifth of a
+  // checkpoint; what `lsnav eval` needs and models/ ships (policy_file.h reads both).
+  // Both carry the commit and the config hash.
+  bool SaveModel(const std::string& path, std::string* error) const;
 
   // Q-values of the online network for observations [T, 1, input] from a zero state.
   std::vector<float> QValues(const std::vector<float>& observations, int steps) const;
@@ -64,6 +68,7 @@ class Trainer {
   struct ForwardPass;
   // The online Q-values (with their gradient), the targets and the mask for a batch.
   ForwardPass Forward(const std::vector<SampledSequence>& samples) const;
+  bool Write(const std::string& path, bool with_training_state, std::string* error) const;
   const proto::ExperimentConfig config_;
   const common::NetworkLayout layout_;
   std::unique_ptr<Model> model_;

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "common/config/provenance.h"
 #include "common/io/output_file.h"
 #include "learner/replay/recurrent_replay.h"
 #include "learner/run_recorder.h"
@@ -176,7 +177,10 @@ void TrainingRun::Stop() {
 
 bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   Stop();
-  if (!s_->trainer.Save(s_->out_dir + "/checkpoint.pt", error)) return false;
+  if (!s_->trainer.Save(s_->out_dir + "/checkpoint.pt", error) ||
+      !s_->trainer.SaveModel(s_->out_dir + "/model.pt", error)) {
+    return false;
+  }
   RunFacts facts;
   facts.configured_map = s_->config.simulator().map();
   facts.clock_offset = s_->recorder->clock_offset();
@@ -184,6 +188,8 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   facts.training_end_seconds = s_->training_end_seconds;
   proto::TrainingSummary& c = facts.counts;
   c.set_experiment_id(s_->config.experiment_id());
+  c.set_commit(common::BuildCommit());
+  c.set_config_hash(common::ConfigHash(s_->config));
   c.set_updates(s_->trainer.updates());
   c.set_resumed_from_update(s_->resumed_from);
   c.set_sequences_inserted(s_->sequences_inserted);

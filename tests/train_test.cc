@@ -22,7 +22,8 @@ TEST(TrainInProcess, WritesARunDirectory) {
   const auto run = Execute(std::string(LSNAV_BIN) + " train --inprocess --map open_room --updates 30 --minutes 2 --out " +
                            out + " --set replay.min_size_to_sample=50");
   ASSERT_EQ(run.exit_code, 0) << run.out;
-  for (const char* file : {"config.textproto", "episodes.jsonl", "progress.csv", "checkpoint.pt", "summary.json"}) {
+  for (const char* file :
+       {"config.textproto", "episodes.jsonl", "progress.csv", "checkpoint.pt", "model.pt", "curve.svg", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
   }
   std::stringstream text;
@@ -30,6 +31,8 @@ TEST(TrainInProcess, WritesARunDirectory) {
   lsnav::proto::TrainingSummary summary;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(text.str(), &summary).ok()) << text.str();
   EXPECT_GE(summary.updates(), 30);
+  EXPECT_EQ(summary.commit().size() >= 40 || summary.commit() == "unknown", true) << summary.commit();
+  EXPECT_EQ(summary.config_hash().size(), 16u) << summary.config_hash();
   EXPECT_GT(summary.env_steps(), 0);
   // Recount the last 100 episodes' successes from the records.
   std::ifstream records(out + "/episodes.jsonl");

@@ -1,31 +1,70 @@
 #include "actors/env/rollout.h"
 
 #include "actors/env/nav_env.h"
+#include "common/math/statistics.h"
 
 namespace lsnav::actors::env {
+
+namespace {
+
+void SetInterval(int hits, int trials, proto::Interval* interval) {
+  const common::RateInterval ci = common::WilsonInterval(hits, trials);
+  interval->set_low(ci.low);
+  interval->set_high(ci.high);
+}
+
+}  // namespace
 
 proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episodes) {
   proto::RolloutSummary s;
   s.set_episodes(static_cast<int>(episodes.size()));
   if (episodes.empty()) return s;
   int counts[6] = {0, 0, 0, 0, 0, 0};
-  double spl = 0, steps = 0, unsafe = 0;
+  int unsafe = 0;
+  double spl = 0, steps = 0, path = 0;
   for (const proto::EpisodeRecord& e : episodes) {
     ++counts[e.outcome()];
     spl += e.spl();
     steps += e.steps();
+    path += e.path_length_m();
     unsafe += e.entered_unsafe() ? 1 : 0;
   }
-  const double n = static_cast<double>(episodes.size());
+  const int n = static_cast<int>(episodes.size());
+  const int failures = counts[proto::LOST] + counts[proto::FALSE_ARRIVAL];
   proto::OutcomeRates* rates = s.mutable_rates();
-  rates->set_success(counts[proto::SUCCESS] / n);
-  rates->set_collision(counts[proto::COLLISION] / n);
-  rates->set_lost(counts[proto::LOST] / n);
-  rates->set_false_arrival(counts[proto::FALSE_ARRIVAL] / n);
-  rates->set_timeout(counts[proto::TIMEOUT] / n);
+  rates->set_success(counts[proto::SUCCESS] / static_cast<double>(n));
+  rates->set_collision(counts[proto::COLLISION] / static_cast<double>(n));
+  rates->set_lost(counts[proto::LOST] / static_cast<double>(n));
+  rates->set_false_arrival(counts[proto::FALSE_ARRIVAL] / static_cast<double>(n));
+  rates->set_timeout(counts[proto::TIMEOUT] / static_cast<double>(n));
+  s.set_localisation_failure_rate(failures / static_cast<double>(n));
   s.set_spl(spl / n);
   s.set_mean_steps(steps / n);
-  s.set_unsafe_entry_rate(unsafe / n);
+  s.set_mean_path_length_m(path / n);
+  s.set_unsafe_entry_rate(unsafe / static_cast<double>(n));
+  proto::OutcomeIntervals* ci = s.mutable_ci95();
+  SetInterval(counts[proto::SUCCESS], n, ci->mutable_success());
+  SetInterval(counts[proto::COLLISION], n, ci->mutable_collision());
+  SetInterval(counts[proto::LOST], n, ci->mutable_lost());
+  SetInterval(counts[proto::FALSE_ARRIVAL], n, ci->mutable_false_arrival());
+  SetInterval(counts[proto::TIMEOUT], n, ci->mutable_timeout());
+  SetInterval(failures, n, ci->mutable_localisation_failure());
+  SetInterval(unsafe, n, ci->mutable_unsafe_entry());
+  return s;
+}
+
+proto::RolloutSummary SummariseByScenario(const std::vector<const proto::Scenario*>& scenarios,
+                                          const std::vector<proto::EpisodeRecord>& episodes) {
+  proto::RolloutSummary s = Summarise(episodes);
+  for (const proto::Scenario* scenario : scenarios) {
+    std::vector<proto::EpisodeRecord> mine;
+    for (const proto::EpisodeRecord& e : episodes) {
+      if (e.scenario() == scenario->name()) mine.push_back(e);
+    }
+    proto::ScenarioSummary* row = s.add_scenarios();
+    row->set_scenario(scenario->name());
+    *row->mutable_summary() = Summarise(mine);
+  }
   return s;
 }
 
@@ -66,7 +105,8 @@ bool RunRollouts(const proto::ExperimentConfig& config, std::shared_ptr<const Na
     result->episodes.back().set_seed(options.seed);
     result->trajectories.push_back(env.trajectory());
   }
-  result->summary = Summarise(result->episodes);
+  result->summary = options.scenario == "all" ? SummariseByScenario(scenarios, result->episodes)
+                                              : Summarise(result->episodes);
   return true;
 }
 

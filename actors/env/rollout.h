@@ -29,7 +29,12 @@ struct RolloutResult {
 bool RunRollouts(const proto::ExperimentConfig& config, std::shared_ptr<const NavMap> map, Policy* policy,
                  const RolloutOptions& options, RolloutResult* result, std::string* error);
 
-// Outcome rates, mean SPL, mean steps and unsafe-entry rate of a set of episodes.
+// Outcome rates with their Wilson 95% intervals, mean SPL, steps and path length, and
+// the unsafe-entry rate of a set of episodes.
 proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episodes);
+
+// Summarise, plus one row per scenario (episodes matched by their record's scenario).
+proto::RolloutSummary SummariseByScenario(const std::vector<const proto::Scenario*>& scenarios,
+                                          const std::vector<proto::EpisodeRecord>& episodes);
 
 }  // namespace lsnav::actors::env

@@ -245,6 +245,7 @@ void ValidateReplay(const proto::ReplayOptions& o, const Rules& r) {
   r.Closed("priority_exponent", o.priority_exponent(), 0, 1);
   r.Closed("importance_exponent", o.importance_exponent(), 0, 1);
   r.Closed("priority_eta", o.priority_eta(), 0, 1);
+  r.Closed("new_priority_decay", o.new_priority_decay(), 0, 1);
   r.Closed("min_size_to_sample", o.min_size_to_sample(), 1, o.capacity_sequences());
   r.Positive("samples_per_insert", o.samples_per_insert());
   r.NonNegative("samples_per_insert_tolerance", o.samples_per_insert_tolerance());

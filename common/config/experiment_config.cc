@@ -1,5 +1,8 @@
 #include "common/config/experiment_config.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "common/config/config_override.h"
 #include "common/config/config_validator.h"
 #include "common/config/data_path.h"
@@ -7,10 +10,55 @@
 #include "common/config/text_proto_file.h"
 
 namespace lsnav::common {
+namespace {
+
+constexpr int kMaxBaseDepth = 8;
+
+// Clears in `base` the repeated fields `top` sets, so that reading top's text over base
+// replaces them instead of appending to them.
+void ClearRepeatedFieldsSetIn(const google::protobuf::Message& top, google::protobuf::Message* base) {
+  std::vector<const google::protobuf::FieldDescriptor*> fields;
+  top.GetReflection()->ListFields(top, &fields);
+  for (const google::protobuf::FieldDescriptor* field : fields) {
+    if (field->is_repeated()) {
+      base->GetReflection()->ClearField(base, field);
+    } else if (field->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE) {
+      ClearRepeatedFieldsSetIn(top.GetReflection()->GetMessage(top, field),
+                               base->GetReflection()->MutableMessage(base, field));
+    }
+  }
+}
+
+// The file over its bases. Its text is merged into the base, not its parsed message, so
+// that a field it sets to its default value ("lost_termination: false") still replaces
+// the base's (proto3 does not record that a scalar was set).
+bool ReadWithBases(const std::string& path, int depth, proto::ExperimentConfig* config, std::string* error) {
+  const std::string resolved = ResolveDataPath(path);
+  proto::ExperimentConfig file;
+  if (!ReadTextProtoFile(resolved, &file, error)) return false;
+  if (file.base().empty()) {
+    *config = std::move(file);
+    return true;
+  }
+  if (depth >= kMaxBaseDepth) {
+    *error = path + ": base: more than " + std::to_string(kMaxBaseDepth) + " bases deep (a cycle?)";
+    return false;
+  }
+  if (!ReadWithBases(file.base(), depth + 1, config, error)) return false;
+  ClearRepeatedFieldsSetIn(file, config);
+  std::ifstream in(resolved);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!MergeTextProto(text.str(), resolved, config, error)) return false;
+  config->clear_base();
+  return true;
+}
+
+}  // namespace
 
 bool LoadExperimentConfig(const std::string& path, const std::vector<std::string>& overrides,
                           proto::ExperimentConfig* config, std::string* error) {
-  if (!ReadTextProtoFile(ResolveDataPath(path), config, error)) return false;
+  if (!ReadWithBases(path, 0, config, error)) return false;
   for (const std::string& assignment : overrides) {
     if (!ApplyOverride(assignment, config, error)) return false;
   }

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "tests/temp_path.h"
+
 namespace lsnav::common {
 namespace {
 
@@ -33,6 +38,51 @@ TEST(ExperimentConfig, OverridesApplyInOrder) {
   ASSERT_TRUE(LoadExperimentConfig(kDefaultConfigPath, {"seed=3", "seed=4"}, &config, &error))
       << error;
   EXPECT_EQ(config.seed(), 4u);
+}
+
+TEST(ExperimentConfig, AFileOverItsBaseReplacesWhatItSetsEvenToADefault) {
+  const std::string top = tests::TempPath("top.textproto");
+  std::ofstream(top) << "base: \"configs/paper.textproto\"\n"
+                        "seed: 9\n"
+                        "env { lost_termination: false reward { r_lost: -50 } }\n"
+                        "network { dense_units: [32] }\n";
+  proto::ExperimentConfig config, paper;
+  std::string error;
+  ASSERT_TRUE(LoadExperimentConfig(top, {}, &config, &error)) << error;
+  ASSERT_TRUE(LoadExperimentConfig(kDefaultConfigPath, {}, &paper, &error)) << error;
+  EXPECT_TRUE(paper.env().lost_termination());
+  EXPECT_FALSE(config.env().lost_termination());  // false is proto3's default, and still replaces true
+  EXPECT_EQ(config.env().reward().r_lost(), -50);
+  EXPECT_EQ(config.env().reward().r_collision(), paper.env().reward().r_collision());  // kept from the base
+  EXPECT_EQ(config.network().dense_units_size(), 1);  // replaced, not appended to
+  EXPECT_EQ(config.seed(), 9u);
+  EXPECT_TRUE(config.base().empty());  // the effective config is complete
+  EXPECT_EQ(config.lidar().num_beams(), paper.lidar().num_beams());
+}
+
+TEST(ExperimentConfig, EveryShippedExperimentLoadsAndIsNamedAfterItsFile) {
+  int experiments = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("configs/experiments")) {
+    proto::ExperimentConfig config;
+    std::string error;
+    ASSERT_TRUE(LoadExperimentConfig(entry.path().string(), {}, &config, &error)) << error;
+    EXPECT_EQ(config.experiment_id(), entry.path().stem().string());
+    ++experiments;
+  }
+  EXPECT_GE(experiments, 4);  // full, no_rlost, mlp, ground_truth
+}
+
+TEST(ExperimentConfig, ABadOrCyclicBaseIsOneClearLine) {
+  const std::string missing = tests::TempPath("missing_base.textproto");
+  std::ofstream(missing) << "base: \"/nonexistent/base.textproto\"\n";
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(LoadExperimentConfig(missing, {}, &config, &error));
+  EXPECT_EQ(error, "/nonexistent/base.textproto: cannot open file");
+  const std::string cycle = tests::TempPath("cycle.textproto");
+  std::ofstream(cycle) << "base: \"" << cycle << "\"\n";
+  EXPECT_FALSE(LoadExperimentConfig(cycle, {}, &config, &error));
+  EXPECT_NE(error.find("bases deep (a cycle?)"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -13,6 +13,33 @@ constexpr double kPanelWidth = 900, kPanelHeight = 260, kPad = 50;
 
 }  // namespace
 
+std::vector<double> RoundTicks(double low, double high, int max_ticks) {
+  if (!(high > low)) high = low + 1;
+  // The step is mantissa x 10^exponent; a tick is computed as an exact integer product
+  // divided by an exact power of ten, so 3 x 0.2 prints as 0.6, not 0.6000000000000001.
+  int exponent = static_cast<int>(std::floor(std::log10((high - low) / max_ticks)));
+  for (;; ++exponent) {
+    const double scale = std::pow(10.0, std::abs(exponent));
+    for (double mantissa : {1.0, 2.0, 5.0}) {
+      const double step = exponent >= 0 ? mantissa * scale : mantissa / scale;
+      const long first = static_cast<long>(std::floor(low / step + 1e-9));
+      const long last = static_cast<long>(std::ceil(high / step - 1e-9));
+      if (last - first + 1 > max_ticks) continue;
+      std::vector<double> ticks;
+      for (long i = first; i <= last; ++i) {
+        const double units = static_cast<double>(i) * mantissa;
+        ticks.push_back(i == 0 ? 0.0 : exponent >= 0 ? units * scale : units / scale);  // i == 0: no "-0"
+      }
+      return ticks;
+    }
+  }
+}
+
+std::string TickLabel(double value, double step) {
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  return fmt::format("{:.{}f}", value, decimals);
+}
+
 LineChart::LineChart(std::string y_label, std::string x_label)
     : y_label_(std::move(y_label)), x_label_(std::move(x_label)) {}
 
@@ -29,6 +56,8 @@ void LineChart::AddHorizontal(const std::string& name, double y, const std::stri
   horizontals_.push_back({name, y, colour});
 }
 
+void LineChart::SetYRange(double low, double high) { y_low_ = low, y_high_ = high; }
+
 std::string LineChart::Render(double left, double top, double width, double height) const {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Series& s : series_) {
@@ -40,20 +69,22 @@ std::string LineChart::Render(double left, double top, double width, double heig
   for (const Marker& m : horizontals_) y0 = std::min(y0, m.value), y1 = std::max(y1, m.value);
   if (!std::isfinite(x0) || x1 <= x0) x0 = 0, x1 = 1;
   if (!std::isfinite(y0) || y1 <= y0) y0 = 0, y1 = 1;
-  const double margin = 0.05 * (y1 - y0);
-  y0 -= margin, y1 += margin;
+  if (y_high_ > y_low_) y0 = y_low_, y1 = y_high_;
+  const std::vector<double> x_ticks = RoundTicks(x0, x1), y_ticks = RoundTicks(y0, y1);
+  x0 = x_ticks.front(), x1 = x_ticks.back(), y0 = y_ticks.front(), y1 = y_ticks.back();
   auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * width; };
   auto py = [&](double y) { return top + height - (y - y0) / (y1 - y0) * height; };
 
   std::string svg = fmt::format(
       "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#444\"/>\n",
       left, top, width, height);
-  for (int t = 0; t <= 4; ++t) {
-    const double yv = y0 + t * (y1 - y0) / 4, xv = x0 + t * (x1 - x0) / 4;
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.3g}</text>\n", left - 4,
-                       py(yv) + 4, yv);
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.4g}</text>\n", px(xv),
-                       top + height + 14, xv);
+  for (double yv : y_ticks) {
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", left - 4, py(yv) + 4,
+                       TickLabel(yv, y_ticks[1] - y_ticks[0]));
+  }
+  for (double xv : x_ticks) {
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", px(xv),
+                       top + height + 14, TickLabel(xv, x_ticks[1] - x_ticks[0]));
   }
   svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", left, top - 6, y_label_);
   svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", left + width,

@@ -59,13 +59,15 @@ bool RecurrentReplay::Sample(int count, std::chrono::milliseconds timeout, std::
 
 void RecurrentReplay::UpdatePriorities(const std::vector<int64_t>& keys, const std::vector<double>& priorities) {
   std::lock_guard<std::mutex> lock(mutex_);
+  double largest = 0;
   for (size_t i = 0; i < keys.size(); ++i) {
     const size_t index = keys[i] % slots_.size();
     if (slots_[index].key != keys[i]) continue;  // evicted since it was sampled
     const double p = std::max(priorities[i], 1e-6);
-    max_priority_ = std::max(max_priority_, p);
+    largest = std::max(largest, p);
     tree_.Set(static_cast<int>(index), std::pow(p, options_.priority_exponent()));
   }
+  if (largest > 0) max_priority_ = std::max(options_.new_priority_decay() * max_priority_, largest);
 }
 
 void RecurrentReplay::Close() {
@@ -83,6 +85,11 @@ int64_t RecurrentReplay::size() const {
 int64_t RecurrentReplay::inserts() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return limiter_.inserts();
+}
+
+double RecurrentReplay::new_sequence_priority() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return max_priority_;
 }
 
 int64_t RecurrentReplay::samples() const {

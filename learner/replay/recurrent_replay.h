@@ -45,6 +45,8 @@ class RecurrentReplay {
   int64_t size() const;
   int64_t inserts() const;
   int64_t samples() const;
+  // The priority a sequence sent without one enters at (replay.new_priority_decay).
+  double new_sequence_priority() const;
   // Sum of the sequences' float and byte payloads, for the bounded-memory claim.
   int64_t payload_bytes() const;
 

@@ -96,6 +96,25 @@ TEST(RecurrentReplay, PriorityUpdatesSteerSamplingAndWeights) {
   EXPECT_DOUBLE_EQ(std::max(weight_three, weight_other), 1.0);
 }
 
+TEST(RecurrentReplay, ANewSequencesPriorityForgetsAnOldHugeErrorAtTheDecayRate) {
+  for (double decay : {1.0, 0.5}) {
+    proto::ReplayOptions options = Options(8, 1, 1e9, 1e9);
+    options.set_new_priority_decay(decay);
+    RecurrentReplay replay(options);
+    ASSERT_TRUE(replay.Insert(Tagged(0), milliseconds(10)));
+    EXPECT_EQ(replay.new_sequence_priority(), 1.0);
+    replay.UpdatePriorities({0}, {100.0});  // one r_lost-sized TD error
+    EXPECT_EQ(replay.new_sequence_priority(), 100.0);
+    for (int update = 0; update < 4; ++update) replay.UpdatePriorities({0}, {2.0});
+    // 1: pinned at the all-time maximum; 0.5: 100 / 2^4 = 6.25, still above the batch's 2.
+    EXPECT_EQ(replay.new_sequence_priority(), decay == 1.0 ? 100.0 : 6.25) << decay;
+    for (int update = 0; update < 10; ++update) replay.UpdatePriorities({0}, {2.0});
+    EXPECT_EQ(replay.new_sequence_priority(), decay == 1.0 ? 100.0 : 2.0) << decay;
+    replay.UpdatePriorities({99}, {1000.0});  // an evicted key changes nothing
+    EXPECT_EQ(replay.new_sequence_priority(), decay == 1.0 ? 100.0 : 2.0) << decay;
+  }
+}
+
 TEST(RateLimiter, KeepsTheSampleToInsertRatioWithinItsBuffer) {
   RateLimiter limiter(4, 2, 8);
   EXPECT_FALSE(limiter.CanSample(1));  // below min_size

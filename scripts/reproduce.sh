@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Regenerates lsnav's results (docs/results.md): every experiment of configs/experiments/
+# trained with `lsnav train` (one lsnav-learner and two lsnav-actor processes over Fast
+# DDS) for a fixed budget per seed, each final model evaluated with `lsnav eval` on the
+# evaluation suite, then the tables (`lsnav results`) and the curves (`lsnav curves`).
+#
+#   scripts/reproduce.sh [--smoke] [--out DIR] [EXPERIMENT...]
+#
+# Resumable, split by run: a run whose result JSON (DIR/runs/<experiment>_s<seed>.json)
+# exists is not redone; delete that file to redo it. Each result JSON carries the commit
+# lsnav was built from and the effective config's hash (from the run's summary.json).
+# Run time on the 2-core reference VM: 10 runs x (15 min training + ~3 min evaluation),
+# about 3 hours. --smoke: one seed per experiment, 0.5 min each, a few evaluation
+# episodes, into a scratch directory by default: about 5 minutes, what CI runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+lsnav=./build/bin/lsnav
+smoke=false
+out=docs/results
+experiments=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --smoke) smoke=true; out=${out_set:-$(mktemp -d /tmp/lsnav-reproduce-smoke.XXXX)} ;;
+    --out) out=$2; out_set=$2; shift ;;
+    -*) echo "reproduce.sh: unknown flag $1" >&2; exit 2 ;;
+    *) experiments+=("$1") ;;
+  esac
+  shift
+done
+[ ${#experiments[@]} -gt 0 ] || experiments=(full no_rlost mlp ground_truth)
+
+# Seeds per experiment (the thresholds apply to the mean over them) and the budget.
+declare -A seeds=([full]="1 2 3" [no_rlost]="1 2 3" [mlp]="1 2" [ground_truth]="1 2")
+minutes=15
+episodes_train=200 episodes_scenarios=50 episodes_unseen=100
+if $smoke; then
+  seeds=([full]="1" [no_rlost]="1" [mlp]="1" [ground_truth]="1")
+  minutes=0.5 episodes_train=4 episodes_scenarios=4 episodes_unseen=2
+fi
+local_only=(--set transport.udp_interfaces=127.0.0.1)  # one host: keep DDS traffic on loopback
+
+mkdir -p "$out/runs" "$out/train"
+start=$(date +%s)
+for experiment in "${experiments[@]}"; do
+  config=configs/experiments/$experiment.textproto
+  [ -f "$config" ] || { echo "reproduce.sh: no experiment '$experiment' ($config)" >&2; exit 2; }
+  for seed in ${seeds[$experiment]}; do
+    name=${experiment}_s$seed
+    result=$out/runs/$name.json
+    [ -f "$result" ] && { echo "reproduce.sh: $name done ($result)"; continue; }
+    run=$out/train/$name
+    rm -rf "$run"
+    echo "reproduce.sh: training $name for $minutes min"
+    "$lsnav" train --config "$config" --set seed="$seed" --actors 2 --minutes "$minutes" --out "$run" \
+      "${local_only[@]}" > "$run.log" 2>&1 || { echo "reproduce.sh: $name failed, see $run.log" >&2; exit 1; }
+    # The evaluation suite, each with the shipped environment (LOST ends episodes for every
+    # agent) and the scan-matcher pose; seed 7 for every run, so all agents meet the same starts.
+    evaluate() {
+      "$lsnav" eval --checkpoint "$run/model.pt" --pose scan_matcher --seed 7 --json "$@"
+    }
+    {
+      printf '{"experiment":"%s","seed":%s,"training":%s,"evaluations":[' "$experiment" "$seed" "$(cat "$run/summary.json")"
+      printf '{"name":"train","summary":%s},' "$(evaluate --map train --episodes $episodes_train)"
+      printf '{"name":"corridor","summary":%s},' "$(evaluate --map corridor --scenario all --episodes $episodes_scenarios)"
+      for k in 1 2 3; do
+        printf '{"name":"unseen_%s","summary":%s},' "$k" "$(evaluate --map unseen_$k --episodes $episodes_unseen)"
+      done
+      printf '{"name":"pilaster_corridor","summary":%s},' \
+        "$(evaluate --map pilaster_corridor --scenario all --episodes $episodes_scenarios)"
+      printf '{"name":"aisles","summary":%s}]}\n' "$(evaluate --map aisles --scenario all --episodes $episodes_scenarios)"
+    } > "$result.tmp"
+    mv "$result.tmp" "$result"
+  done
+done
+
+"$lsnav" results "$out"/runs/*.json --markdown "$out/tables.md"
+for experiment in "${experiments[@]}"; do
+  runs=()
+  for seed in ${seeds[$experiment]}; do runs+=("$out/train/${experiment}_s$seed"); done
+  "$lsnav" curves "${runs[@]}" --out "$out/curves_$experiment.svg" --title "lsnav $experiment: training on train, per seed"
+done
+echo "reproduce.sh: results in $out (tables.md, curves_*.svg, runs/*.json) after $(( $(date +%s) - start )) s"
