@@ -72,3 +72,8 @@ add_test(NAME compose_file_is_valid COMMAND docker-compose -f deploy/docker-comp
 add_test(NAME multi_host_over_veth COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE_DIR:lsnav>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(multi_host_over_veth PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+
+# scripts/reproduce.sh --smoke: every experiment trained over DDS, evaluated and tabulated.
+add_test(NAME reproduce_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_smoke_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(reproduce_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 PASS_REGULAR_EXPRESSION "reproduce smoke: PASS")

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# scripts/reproduce.sh --smoke end to end: every experiment trains over DDS, is evaluated,
+# and lands in the tables and curves, each result stamped with its commit and config hash.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=$(mktemp -d /tmp/lsnav-reproduce-smoke.XXXX)
+trap 'rm -rf "$out"' EXIT
+scripts/reproduce.sh --smoke --out "$out"
+for experiment in full no_rlost mlp ground_truth; do
+  result=$out/runs/${experiment}_s1.json
+  grep -q '"commit":"[0-9a-f]\{40\}' "$result" || { echo "FAIL: $result has no commit"; exit 1; }
+  grep -q '"config_hash":"[0-9a-f]\{16\}"' "$result" || { echo "FAIL: $result has no config hash"; exit 1; }
+  for evaluation in train corridor unseen_1 unseen_2 unseen_3 pilaster_corridor aisles; do
+    grep -q "\"name\":\"$evaluation\"" "$result" || { echo "FAIL: $result lacks $evaluation"; exit 1; }
+  done
+  grep -q "^| $experiment |" "$out/tables.md" || { echo "FAIL: tables.md has no row for $experiment"; exit 1; }
+  xmllint --noout "$out/curves_$experiment.svg"
+done
+# A second run resumes: every result exists, so nothing is trained again.
+scripts/reproduce.sh --smoke --out "$out" | grep -c "done (" | grep -qx 4 || { echo "FAIL: the rerun did not resume"; exit 1; }
+echo "reproduce smoke: PASS"
