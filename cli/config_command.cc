@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/cli/command_line.h"
+#include "common/config/provenance.h"
 
 namespace lsnav::cli {
 namespace {
@@ -31,12 +32,14 @@ void AddConfigCommand(CLI::App* app, int* exit_code) {
   });
 
   auto check_flags = std::make_shared<common::ConfigFlags>();
-  CLI::App* check = config->add_subcommand("check", "validate a config; exit 0 if valid");
+  CLI::App* check = config->add_subcommand("check", "validate a config; exit 0 if valid, and print its hash (what summary.json records)");
   check_flags->AddTo(check, /*positional=*/true);
   check->callback([check_flags, exit_code] {
     proto::ExperimentConfig loaded;
     *exit_code = LoadOrReport(*check_flags, &loaded);
-    if (*exit_code == 0) std::printf("%s: valid\n", check_flags->path().c_str());
+    if (*exit_code == 0) {
+      std::printf("%s: valid (config hash %s)\n", check_flags->path().c_str(), common::ConfigHash(loaded).c_str());
+    }
   });
 
   auto print_flags = std::make_shared<common::ConfigFlags>();

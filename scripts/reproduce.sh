@@ -4,10 +4,11 @@
 # DDS) for a fixed budget per seed, each final model evaluated with `lsnav eval` on the
 # evaluation suite, then the tables (`lsnav results`) and the curves (`lsnav curves`).
 #
-#   scripts/reproduce.sh [--smoke] [--out DIR] [EXPERIMENT...]
+#   scripts/reproduce.sh [--smoke] [--out DIR] [--seeds "1 2"] [EXPERIMENT...]
 #
 # Resumable, split by run: a run whose result JSON (DIR/runs/<experiment>_s<seed>.json)
-# exists is not redone; delete that file to redo it. Each result JSON carries the commit
+# exists is not redone; delete that file to redo it. Training runs go to runs/reproduce/
+# (DIR/train with --smoke), out of docs/. Each result JSON carries the commit
 # lsnav was built from and the effective config's hash (from the run's summary.json).
 # Run time on the 2-core reference VM: 10 runs x (15 min training + ~3 min evaluation),
 # about 3 hours. --smoke: one seed per experiment, 0.5 min each, a few evaluation
@@ -22,6 +23,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --smoke) smoke=true; out=${out_set:-$(mktemp -d /tmp/lsnav-reproduce-smoke.XXXX)} ;;
     --out) out=$2; out_set=$2; shift ;;
+    --seeds) seeds_set=$2; shift ;;
     -*) echo "reproduce.sh: unknown flag $1" >&2; exit 2 ;;
     *) experiments+=("$1") ;;
   esac
@@ -37,9 +39,15 @@ if $smoke; then
   seeds=([full]="1" [no_rlost]="1" [mlp]="1" [ground_truth]="1")
   minutes=0.5 episodes_train=4 episodes_scenarios=4 episodes_unseen=2
 fi
+if [ -n "${seeds_set:-}" ]; then
+  for experiment in "${!seeds[@]}"; do seeds[$experiment]=$seeds_set; done
+fi
 local_only=(--set transport.udp_interfaces=127.0.0.1)  # one host: keep DDS traffic on loopback
 
-mkdir -p "$out/runs" "$out/train"
+# Training runs (episode logs, checkpoints: megabytes each) stay out of docs/, under runs/.
+train_dir=${train_dir:-runs/reproduce}
+$smoke && train_dir=$out/train
+mkdir -p "$out/runs" "$train_dir"
 start=$(date +%s)
 for experiment in "${experiments[@]}"; do
   config=configs/experiments/$experiment.textproto
@@ -48,7 +56,7 @@ for experiment in "${experiments[@]}"; do
     name=${experiment}_s$seed
     result=$out/runs/$name.json
     [ -f "$result" ] && { echo "reproduce.sh: $name done ($result)"; continue; }
-    run=$out/train/$name
+    run=$train_dir/$name
     rm -rf "$run"
     echo "reproduce.sh: training $name for $minutes min"
     "$lsnav" train --config "$config" --set seed="$seed" --actors 2 --minutes "$minutes" --out "$run" \
@@ -76,7 +84,10 @@ done
 "$lsnav" results "$out"/runs/*.json --markdown "$out/tables.md"
 for experiment in "${experiments[@]}"; do
   runs=()
-  for seed in ${seeds[$experiment]}; do runs+=("$out/train/${experiment}_s$seed"); done
+  for seed in ${seeds[$experiment]}; do
+    [ -f "$train_dir/${experiment}_s$seed/episodes.jsonl" ] && runs+=("$train_dir/${experiment}_s$seed")
+  done
+  [ ${#runs[@]} -gt 0 ] || { echo "reproduce.sh: no training logs of $experiment under $train_dir for its curves"; continue; }
   "$lsnav" curves "${runs[@]}" --out "$out/curves_$experiment.svg" --title "lsnav $experiment: training on train, per seed"
 done
 echo "reproduce.sh: results in $out (tables.md, curves_*.svg, runs/*.json) after $(( $(date +%s) - start )) s"

@@ -38,6 +38,13 @@ const std::string kLsnav = LSNAV_BIN;
 TEST(Cli, PaperConfigChecks) {
   const ProcessResult run = Execute(kLsnav + " config check configs/paper.textproto");
   EXPECT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_TRUE(std::regex_match(run.out, std::regex("configs/paper.textproto: valid \\(config hash [0-9a-f]{16}\\)\n")))
+      << run.out;
+  // The same config reached through overrides has the same hash; a changed seed does not.
+  const ProcessResult same = Execute(kLsnav + " config check configs/experiments/full.textproto");
+  EXPECT_EQ(same.out.substr(same.out.find("(")), run.out.substr(run.out.find("(")));
+  const ProcessResult other = Execute(kLsnav + " config check configs/paper.textproto --set seed=2");
+  EXPECT_NE(other.out.substr(other.out.find("(")), run.out.substr(run.out.find("(")));
 }
 
 TEST(Cli, PositiveRLostIsRejectedByName) {
