@@ -26,7 +26,9 @@ int Run(const CurvesFlags& flags) {
       std::fprintf(stderr, "%s: cannot read the run's episode log\n", log.c_str());
       return 1;
     }
-    curves.push_back(learner::ReadTrainingCurve(in, std::filesystem::path(run).lexically_normal().filename().string()));
+    std::filesystem::path name = std::filesystem::path(run).lexically_normal();
+    if (name.filename().empty()) name = name.parent_path();  // "runs/x/" is named x too
+    curves.push_back(learner::ReadTrainingCurve(in, name.filename().string()));
     if (curves.back().episodes.empty()) {
       std::fprintf(stderr, "%s: no episode records\n", log.c_str());
       return 1;

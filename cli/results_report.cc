@@ -35,7 +35,9 @@ std::string Cell(const std::vector<double>& values, bool percent) {
   double mean = 0;
   for (double v : values) mean += v;
   mean /= values.size();
-  auto show = [&](double v) { return percent ? fmt::format("{:.1f}", 100 * v) : fmt::format("{:.3g}", v); };
+  auto show = [&](double v) {
+    return percent ? fmt::format("{:.1f}", 100 * v) : std::fabs(v) >= 100 ? fmt::format("{:.0f}", v) : fmt::format("{:.3g}", v);
+  };
   std::string cell = "**" + show(mean) + "**";
   if (values.size() > 1) {
     std::string each;

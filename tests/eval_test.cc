@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <google/protobuf/util/json_util.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -99,6 +100,20 @@ TEST_F(Eval, ANetworkTheEnvironmentCannotFeedIsOneClearLine) {
   const auto missing = Execute(std::string(LSNAV_BIN) + " eval --checkpoint /nonexistent/model.pt --map open_room");
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_EQ(missing.out.rfind("/nonexistent/model.pt: ", 0), 0u) << missing.out;
+}
+
+// The shipped model (models/full.pt, README "Shipped model") evaluated with the README's
+// command gives the README's figures, exactly: evaluation is deterministic for a seed.
+TEST(ShippedModel, TheReadmesEvaluationCommandGivesTheReadmesFigures) {
+  const auto run = Execute(std::string(LSNAV_BIN) +
+                           " eval --checkpoint models/full.pt --map configs/maps/train.textproto --episodes 200 --seed 7 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  lsnav::proto::RolloutSummary s;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &s).ok()) << run.out;
+  EXPECT_EQ(s.episodes(), 200);
+  EXPECT_EQ(std::lround(200 * s.rates().success()), 116);  // 58.0%
+  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 19);  // 9.5%: LOST 19, false arrivals 0
+  EXPECT_EQ(s.policy_commit(), "578a2e8260989078550311ca56ac24e2a33518b4");
 }
 
 }  // namespace
