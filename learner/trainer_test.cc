@@ -47,34 +47,41 @@ std::vector<SampledSequence> BanditBatch(const proto::ExperimentConfig& config, 
 }
 
 TEST(Trainer, ANonFiniteBatchIsSkippedAndLeavesTheWeightsFinite) {
-  // A reward of 3e38 squares to infinity in the Huber loss; past ingest validation this
-  // is the trainer's own guard (finding 2 of the hostile-input issue).
-  const auto config = Config({"replay.sequence_length=12", "replay.burn_in=2", "replay.sequence_overlap=6",
-                              "learner.batch_size=8"});
-  Trainer trainer(config, 1);
-  std::mt19937_64 rng(3);
-  std::vector<double> priorities;
-  ASSERT_TRUE(trainer.Update(BanditBatch(config, &rng), &priorities).applied);
-  const std::vector<float> before = trainer.OnlineWeights();
-  std::vector<SampledSequence> poisoned = BanditBatch(config, &rng);
-  for (float& r : poisoned[0].sequence.rewards) r = 3e38f;
-  priorities.assign(3, 7.0);
-  const UpdateStats stats = trainer.Update(poisoned, &priorities);
-  EXPECT_FALSE(stats.applied);
-  EXPECT_EQ(trainer.updates(), 1);
-  EXPECT_EQ(trainer.skipped_updates(), 1);
-  EXPECT_EQ(trainer.OnlineWeights(), before);
-  EXPECT_EQ(priorities, std::vector<double>(3, 7.0));  // left alone
-  // Training carries on from the same weights.
-  EXPECT_TRUE(trainer.Update(BanditBatch(config, &rng), &priorities).applied);
-  EXPECT_EQ(trainer.updates(), 2);
-  for (float w : trainer.OnlineWeights()) ASSERT_TRUE(std::isfinite(w));
+  // Past ingest validation this is the trainer's own guard (finding 2 of the hostile-input
+  // issue). On raw returns a reward of 3e38 overflows the loss to infinity; value rescaling
+  // shrinks it to a finite 3e35, so there the poison is an infinite reward.
+  const std::pair<const char*, float> cases[] = {{"learner.value_rescaling=false", 3e38f},
+                                                 {"learner.value_rescaling=true", INFINITY}};
+  for (const auto& [rescaling, poison] : cases) {
+    SCOPED_TRACE(rescaling);
+    const auto config = Config({"replay.sequence_length=12", "replay.burn_in=2", "replay.sequence_overlap=6",
+                                "learner.batch_size=8", rescaling});
+    Trainer trainer(config, 1);
+    std::mt19937_64 rng(3);
+    std::vector<double> priorities;
+    ASSERT_TRUE(trainer.Update(BanditBatch(config, &rng), &priorities).applied);
+    const std::vector<float> before = trainer.OnlineWeights();
+    std::vector<SampledSequence> poisoned = BanditBatch(config, &rng);
+    for (float& r : poisoned[0].sequence.rewards) r = poison;
+    priorities.assign(3, 7.0);
+    const UpdateStats stats = trainer.Update(poisoned, &priorities);
+    EXPECT_FALSE(stats.applied);
+    EXPECT_EQ(trainer.updates(), 1);
+    EXPECT_EQ(trainer.skipped_updates(), 1);
+    EXPECT_EQ(trainer.OnlineWeights(), before);
+    EXPECT_EQ(priorities, std::vector<double>(3, 7.0));  // left alone
+    // Training carries on from the same weights.
+    EXPECT_TRUE(trainer.Update(BanditBatch(config, &rng), &priorities).applied);
+    EXPECT_EQ(trainer.updates(), 2);
+    for (float w : trainer.OnlineWeights()) ASSERT_TRUE(std::isfinite(w));
+  }
 }
 
 TEST(Trainer, LearnsAOneStepBandit) {
   // Short sequences keep the test quick; the learning problem is the same.
+  // On raw returns, so that the Q-values read as the rewards (value rescaling would give h(1)).
   const auto config = Config({"learner.learning_rate=1e-3", "replay.sequence_length=12", "replay.burn_in=2",
-                              "replay.sequence_overlap=6", "learner.batch_size=16"});
+                              "replay.sequence_overlap=6", "learner.batch_size=16", "learner.value_rescaling=false"});
   Trainer trainer(config, 1);
   std::mt19937_64 rng(2);
   std::vector<double> priorities;

@@ -20,7 +20,7 @@ TEST(TrainInProcess, WritesARunDirectory) {
   const std::string out = lsnav::tests::TempPath("train_run");
   std::filesystem::remove_all(out);
   const auto run = Execute(std::string(LSNAV_BIN) + " train --inprocess --map open_room --updates 30 --minutes 2 --out " +
-                           out + " --set replay.min_size_to_sample=50");
+                           out + " --set replay.min_size_to_sample=50 --set env.max_steps=50");  // episodes end within the short run
   ASSERT_EQ(run.exit_code, 0) << run.out;
   for (const char* file :
        {"config.textproto", "episodes.jsonl", "progress.csv", "checkpoint.pt", "model.pt", "curve.svg", "summary.json"}) {

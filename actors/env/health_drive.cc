@@ -156,6 +156,12 @@ bool DriveForHealth(const proto::ExperimentConfig& config, const std::string& ma
                     HealthDataset* dataset, std::string* error) {
   proto::ExperimentConfig drive_config = config;
   drive_config.mutable_env()->set_lost_termination(false);  // the truth is what happens next
+  // The baseline drivers steer once per scan, the rate they were written and calibrated
+  // at, whatever the agent's decision period: the calibration measures the lidar and the
+  // matcher along their paths (an agent's LOST looks at every scan either way). A trained
+  // policy drives at the decision period it learned.
+  proto::ExperimentConfig baseline_config = drive_config;
+  baseline_config.mutable_env()->set_action_repeat(1);
   const std::shared_ptr<const NavMap> map = NavMap::Load(map_name, drive_config, error);
   if (map == nullptr) return false;
   Recorder recorder(candidates, map->geometry(), config.localisation().sigma_m(), dataset);
@@ -167,7 +173,7 @@ bool DriveForHealth(const proto::ExperimentConfig& config, const std::string& ma
     if (driver == "scripted") {
       HealthDriveOptions o = options;
       o.seed = seed;
-      if (!DriveScripted(drive_config, map_name, o, &recorder, error)) return false;
+      if (!DriveScripted(baseline_config, map_name, o, &recorder, error)) return false;
       continue;
     }
     std::unique_ptr<Policy> baseline;
@@ -183,7 +189,7 @@ bool DriveForHealth(const proto::ExperimentConfig& config, const std::string& ma
       *error = "--drivers: 'policy' needs a trained policy (--checkpoint)";
       return false;
     }
-    DrivePolicy(drive_config, map, policy, options, seed, &recorder);
+    DrivePolicy(policy == options.policy ? drive_config : baseline_config, map, policy, options, seed, &recorder);
   }
   return true;
 }

@@ -18,6 +18,11 @@ proto::ExperimentConfig Config(const std::vector<std::string>& overrides = {}) {
   return config;
 }
 
+// Metres one step covers driving straight: the speed times the decision period.
+double StepLength(const proto::ExperimentConfig& config) {
+  return config.env().actions().linear_velocity() * config.simulator().scan_period_s() * config.env().action_repeat();
+}
+
 std::shared_ptr<const NavMap> Map(const std::string& name, const proto::ExperimentConfig& config) {
   std::string error;
   auto map = NavMap::Load(name, config, &error);
@@ -86,7 +91,8 @@ TEST(NavEnv, ShapingRewardIsDistanceRateTimesProgress) {
     total += step.reward;
     previous = distance;
   }
-  EXPECT_NEAR(total / 20, 10 * 0.02, 0.01);  // 2 cm of progress per 0.2 s step, on average
+  // On average the progress of one step at full speed: 4 cm in the shipped 0.4 s step.
+  EXPECT_NEAR(total / 20, config.env().reward().distance_rate() * StepLength(config), 0.01);
 }
 
 TEST(Judge, ChecksEquationEightInOrder) {
@@ -123,7 +129,7 @@ TEST(NavEnv, ArrivalIsSuccessWithGoalReward) {
   EXPECT_EQ(last.outcome, proto::SUCCESS);
   EXPECT_EQ(last.reward, config.env().reward().r_goal());
   EXPECT_EQ(env.record().outcome(), proto::SUCCESS);
-  EXPECT_NEAR(env.record().steps(), (1.0 - 0.2) / 0.02, 2);
+  EXPECT_NEAR(env.record().steps(), (1.0 - 0.2) / StepLength(config), 2);
 }
 
 TEST(NavEnv, WallContactIsCollision) {
