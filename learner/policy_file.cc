@@ -3,6 +3,7 @@
 #include <google/protobuf/text_format.h>
 #include <torch/torch.h>
 
+#include "common/config/config_validator.h"
 #include "common/nn/network_layout.h"
 #include "learner/q_network.h"
 #include "learner/torch_error.h"
@@ -26,6 +27,13 @@ bool ReadPolicyFile(const std::string& path, PolicyFile* policy, std::string* er
     if (!google::protobuf::TextFormat::ParseFromString(ReadString(archive, "config"), &config) ||
         !config.has_network()) {
       *error = prefix + "no network options in it)";
+      return false;
+    }
+    // The file decides the network's sizes: a hostile or damaged one must not allocate
+    // whatever it says, so its config passes the same checks as a config file.
+    const std::vector<std::string> problems = common::ValidateExperimentConfig(config);
+    if (!problems.empty()) {
+      *error = prefix + "its config: " + problems.front() + ")";
       return false;
     }
     const common::NetworkLayout layout(config.network());

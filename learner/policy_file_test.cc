@@ -1,6 +1,8 @@
 #include "learner/policy_file.h"
 
+#include <google/protobuf/text_format.h>
 #include <gtest/gtest.h>
+#include <torch/torch.h>
 
 #include <filesystem>
 #include <fstream>
@@ -59,6 +61,22 @@ TEST(PolicyFile, AnythingElseIsOneLineNamingTheFile) {
   EXPECT_EQ(error.find('\n'), std::string::npos);
   EXPECT_FALSE(ReadPolicyFile(tests::TempPath("missing.pt"), &policy, &error));
   EXPECT_EQ(error.rfind(tests::TempPath("missing.pt") + ": ", 0), 0u) << error;
+
+  // A file whose config names an absurd network is refused before anything is allocated.
+  {
+    torch::serialize::OutputArchive archive;
+    proto::ExperimentConfig huge = Config({});
+    huge.mutable_network()->set_lstm_hidden_size(1 << 30);
+    std::string text;
+    google::protobuf::TextFormat::PrintToString(huge, &text);
+    archive.write("config", c10::IValue(text));
+    archive.write("layout_hash", torch::tensor(static_cast<int64_t>(0)));
+    const auto path = tests::TempPath("huge.pt");
+    archive.save_to(path);
+    EXPECT_FALSE(ReadPolicyFile(path, &policy, &error));
+    EXPECT_EQ(error.rfind(path + ": not a readable lsnav checkpoint (its config: network.lstm_hidden_size", 0), 0u)
+        << error;
+  }
 
   Trainer trainer(Config({}), 1);
   const auto cut = tests::TempPath("cut.pt");
