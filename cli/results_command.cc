@@ -18,6 +18,26 @@ struct ResultsFlags {
   std::string markdown;
 };
 
+// The first evaluation field out of range ("evaluations[2].summary.rates.success: 1.5"),
+// or "": the tables pool episode counts from these, so they must be counts and rates.
+std::string BadEvaluation(const proto::ExperimentResult& result) {
+  constexpr int kMaxEpisodes = 10'000'000;
+  for (int i = 0; i < result.evaluations_size(); ++i) {
+    const proto::RolloutSummary& s = result.evaluations(i).summary();
+    const std::string at = "evaluations[" + std::to_string(i) + "].summary.";
+    if (s.episodes() < 0 || s.episodes() > kMaxEpisodes) return at + "episodes: " + std::to_string(s.episodes());
+    const std::pair<const char*, double> rates[] = {
+        {"rates.success", s.rates().success()}, {"rates.collision", s.rates().collision()},
+        {"rates.lost", s.rates().lost()}, {"rates.false_arrival", s.rates().false_arrival()},
+        {"rates.timeout", s.rates().timeout()}, {"localisation_failure_rate", s.localisation_failure_rate()},
+        {"unsafe_entry_rate", s.unsafe_entry_rate()}, {"spl", s.spl()}};
+    for (const auto& [name, rate] : rates) {
+      if (!(rate >= 0 && rate <= 1)) return at + name + ": " + std::to_string(rate) + " (a rate in [0, 1])";
+    }
+  }
+  return "";
+}
+
 int Run(const ResultsFlags& flags) {
   std::vector<proto::ExperimentResult> results;
   for (const std::string& path : flags.files) {
@@ -29,6 +49,10 @@ int Run(const ResultsFlags& flags) {
     if (!in || !status.ok() || result.experiment().empty()) {
       std::fprintf(stderr, "%s: not a reproduce.sh result (%s)\n", path.c_str(),
                    !in ? "cannot read it" : !status.ok() ? std::string(status.message()).c_str() : "no experiment name");
+      return 1;
+    }
+    if (const std::string bad = BadEvaluation(result); !bad.empty()) {
+      std::fprintf(stderr, "%s: not a reproduce.sh result (%s)\n", path.c_str(), bad.c_str());
       return 1;
     }
     results.push_back(std::move(result));

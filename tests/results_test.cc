@@ -48,6 +48,20 @@ TEST(Results, AFileThatIsNotAResultIsOneLineNamingIt) {
   EXPECT_NE(run.exit_code, 0);
   EXPECT_EQ(lsnav::tests::CountLines(run.out), 1) << run.out;
   EXPECT_EQ(run.out.rfind(bad + ": not a reproduce.sh result", 0), 0u) << run.out;
+
+  // A rate outside [0, 1] (NaN included) or an impossible episode count is named.
+  for (const char* rate : {"1.5", "\"NaN\""}) {
+    std::ofstream(bad) << "{\"experiment\":\"full\",\"evaluations\":[{\"name\":\"train\",\"summary\":"
+                          "{\"episodes\":200,\"rates\":{\"success\":" << rate << "}}}]}";
+    const auto wrong = Execute(std::string(LSNAV_BIN) + " results " + bad);
+    EXPECT_NE(wrong.exit_code, 0);
+    EXPECT_EQ(lsnav::tests::CountLines(wrong.out), 1) << wrong.out;
+    EXPECT_NE(wrong.out.find("evaluations[0].summary.rates.success: "), std::string::npos) << wrong.out;
+  }
+  std::ofstream(bad) << "{\"experiment\":\"full\",\"evaluations\":[{\"name\":\"train\",\"summary\":"
+                        "{\"episodes\":-3}}]}";
+  const auto negative = Execute(std::string(LSNAV_BIN) + " results " + bad);
+  EXPECT_NE(negative.out.find("evaluations[0].summary.episodes: -3"), std::string::npos) << negative.out;
 }
 
 }  // namespace
