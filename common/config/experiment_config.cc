@@ -1,8 +1,5 @@
 #include "common/config/experiment_config.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "common/config/config_override.h"
 #include "common/config/config_validator.h"
 #include "common/config/data_path.h"
@@ -34,8 +31,9 @@ void ClearRepeatedFieldsSetIn(const google::protobuf::Message& top, google::prot
 // the base's (proto3 does not record that a scalar was set).
 bool ReadWithBases(const std::string& path, int depth, proto::ExperimentConfig* config, std::string* error) {
   const std::string resolved = ResolveDataPath(path);
+  std::string text;
   proto::ExperimentConfig file;
-  if (!ReadTextProtoFile(resolved, &file, error)) return false;
+  if (!ReadConfigText(resolved, &text, error) || !MergeTextProto(text, resolved, &file, error)) return false;
   if (file.base().empty()) {
     *config = std::move(file);
     return true;
@@ -46,10 +44,7 @@ bool ReadWithBases(const std::string& path, int depth, proto::ExperimentConfig* 
   }
   if (!ReadWithBases(file.base(), depth + 1, config, error)) return false;
   ClearRepeatedFieldsSetIn(file, config);
-  std::ifstream in(resolved);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!MergeTextProto(text.str(), resolved, config, error)) return false;
+  if (!MergeTextProto(text, resolved, config, error)) return false;
   config->clear_base();
   return true;
 }

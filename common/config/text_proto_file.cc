@@ -46,8 +46,7 @@ bool MergeTextProto(const std::string& text, const std::string& origin,
   return false;
 }
 
-bool ReadTextProtoFile(const std::string& path, google::protobuf::Message* message,
-                       std::string* error) {
+bool ReadConfigText(const std::string& path, std::string* text, std::string* error) {
   std::ifstream in(path);
   if (!in) {
     *error = path + ": cannot open file";
@@ -63,10 +62,18 @@ bool ReadTextProtoFile(const std::string& path, google::protobuf::Message* messa
     *error = path + ": " + std::to_string(size) + " bytes, more than a config or map may be (16 MiB)";
     return false;
   }
-  std::stringstream text;
-  text << in.rdbuf();
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  *text = buffer.str();
+  return true;
+}
+
+bool ReadTextProtoFile(const std::string& path, google::protobuf::Message* message,
+                       std::string* error) {
+  std::string text;
+  if (!ReadConfigText(path, &text, error)) return false;
   message->Clear();
-  return MergeTextProto(text.str(), path, message, error);
+  return MergeTextProto(text, path, message, error);
 }
 
 }  // namespace lsnav::common
