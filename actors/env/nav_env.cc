@@ -77,7 +77,14 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   AddPose(believed, trajectory_.mutable_estimated_poses());
 
   log10_det_sum_ = 0;
-  last_distance_ = GoalDistance(believed, goal_);
+  geodesic_ = sim::GeodesicField();
+  if (config_.env().reward().shaping() == proto::TRUE_GEODESIC) {
+    geodesic_ = map_->GeodesicTo(goal);
+    // A scenario's start or goal off the path grid: the straight line for the whole
+    // episode, since its values do not compare with the field's.
+    if (!std::isfinite(geodesic_.DistanceFrom(start.position()))) geodesic_ = sim::GeodesicField();
+  }
+  last_distance_ = ShapingDistance(start, believed);
   step_ = EnvStep();
   step_.truth = start;
   step_.estimate = believed;
@@ -86,6 +93,13 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   step_.flagged = estimate.lost;
   Observe(believed);
   return step_.observation;
+}
+
+double NavEnv::ShapingDistance(const common::Pose2& truth, const common::Pose2& estimate) const {
+  if (config_.env().reward().shaping() != proto::TRUE_GEODESIC) return GoalDistance(estimate, goal_);
+  if (!geodesic_.usable()) return GoalDistance(truth, goal_);
+  const double d = geodesic_.DistanceFrom(truth.position());
+  return std::isfinite(d) ? d : last_distance_;  // wedged against a wall for a step: no progress
 }
 
 void NavEnv::Observe(const common::Pose2& estimate) {
@@ -155,6 +169,7 @@ const EnvStep& NavEnv::Step(int action) {
   Observe(estimate);
 
   const double distance = GoalDistance(estimate, goal_);
+  const double shaping_distance = ShapingDistance(truth, estimate);
   StepEvents events;
   events.lost = env.lost_termination() && flagged;
   events.collided = collided;
@@ -162,9 +177,9 @@ const EnvStep& NavEnv::Step(int action) {
   events.really_there = GoalDistance(truth, goal_) < env.goal_tolerance() + env.false_arrival_margin_m();
   events.out_of_steps = record_.steps() >= env.max_steps();
   const proto::Outcome outcome = Judge(events);
-  step_.reward = Reward(outcome, last_distance_ - distance, env.reward());
+  step_.reward = Reward(outcome, last_distance_ - shaping_distance, env.reward());
   if (outcome != proto::OUTCOME_UNSPECIFIED) Finish(outcome);
-  last_distance_ = distance;
+  last_distance_ = shaping_distance;
   record_.set_episode_return(record_.episode_return() + step_.reward);
   trajectory_.set_outcome(record_.outcome());
   return step_;

@@ -55,8 +55,10 @@ double Reward(proto::Outcome outcome, double progress, const proto::RewardOption
 //      r_goal if the true distance is below goal_tolerance + false_arrival_margin_m,
 //      else FALSE_ARRIVAL and r_false_arrival (the robot believes it arrived but is
 //      elsewhere: a localisation failure);
-//   4. otherwise distance_rate * (d_{t-1} - d_t) on the estimated distance, which is all
-//      the agent knows; TIMEOUT after max_steps ends the episode with that reward.
+//   4. otherwise distance_rate * (d_{t-1} - d_t), d being env.reward.shaping's distance:
+//      the estimated straight-line one the agent observes (the paper), or the true
+//      shortest path (TRUE_GEODESIC); TIMEOUT after max_steps ends the episode with that
+//      reward.
 // Not thread-safe; one per actor thread.
 class NavEnv {
  public:
@@ -85,6 +87,8 @@ class NavEnv {
 
  private:
   void Observe(const common::Pose2& estimate);
+  // The shaping term's d for the current step (see the class comment).
+  double ShapingDistance(const common::Pose2& truth, const common::Pose2& estimate) const;
   void Finish(proto::Outcome outcome);
 
   const proto::ExperimentConfig config_;
@@ -95,7 +99,8 @@ class NavEnv {
   std::mt19937_64 rng_;
 
   Eigen::Vector2d goal_;
-  double last_distance_ = 0;  // estimated goal distance after the previous step
+  sim::GeodesicField geodesic_;  // TRUE_GEODESIC only; unusable if the start cannot reach the goal
+  double last_distance_ = 0;     // ShapingDistance after the previous step
   double log10_det_sum_ = 0;
   std::vector<float> scan_, beams_;
   EnvStep step_;

@@ -78,7 +78,7 @@ TEST(NavEnv, EnvObservationUsesTheDriftedEstimateInACorridor) {
 }
 
 TEST(NavEnv, ShapingRewardIsDistanceRateTimesProgress) {
-  const auto config = Config();
+  const auto config = Config({"env.reward.shaping=ESTIMATED_STRAIGHT_LINE"});
   NavEnv env(config, Box(config), 1);
   env.ResetTo({1.0, 2.0, 0.0}, {5.0, 2.0}, "");
   double previous = GoalDistance(env.Step(kStraight).estimate, env.goal());
@@ -93,6 +93,33 @@ TEST(NavEnv, ShapingRewardIsDistanceRateTimesProgress) {
   }
   // On average the progress of one step at full speed: 4 cm in the shipped 0.4 s step.
   EXPECT_NEAR(total / 20, config.env().reward().distance_rate() * StepLength(config), 0.01);
+}
+
+TEST(NavEnv, GeodesicShapingPaysTheTrueShortestPathsProgressNotTheStraightLines) {
+  const auto config = Config({"env.reward.shaping=TRUE_GEODESIC"});
+  proto::Map map = sim::BoxRoom(6, 4);
+  // A wall across the room at x = 3 from y = 0 to y = 3: the goal lies behind it.
+  auto* wall = map.add_walls()->mutable_segment();
+  wall->mutable_a()->set_x(3);
+  wall->mutable_b()->set_x(3);
+  wall->mutable_b()->set_y(3);
+  auto nav_map = std::make_shared<const NavMap>(map, config);
+  NavEnv env(config, nav_map, 1);
+  env.ResetTo({1.0, 1.0, 0.0}, {5.0, 1.0}, "");
+  const sim::GeodesicField field = nav_map->GeodesicTo({5.0, 1.0});
+  double previous = field.DistanceFrom({1.0, 1.0});
+  double total = 0;
+  for (int i = 0; i < 30; ++i) {  // 1.2 m straight at the wall, which is 2 m ahead
+    const EnvStep& step = env.Step(kStraight);
+    ASSERT_FALSE(step.done);
+    const double distance = field.DistanceFrom(step.truth.position());
+    EXPECT_NEAR(step.reward, config.env().reward().distance_rate() * (previous - distance), 1e-9);
+    total += step.reward;
+    previous = distance;
+  }
+  // The straight line would have paid 1.2 m of progress; toward the wall the path to the
+  // goal over its end (3, 3) shortens by under half of that.
+  EXPECT_LT(total, 0.5 * 1.2 * config.env().reward().distance_rate());
 }
 
 TEST(Judge, ChecksEquationEightInOrder) {

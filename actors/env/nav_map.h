@@ -4,6 +4,7 @@
 #include <string>
 
 #include "actors/sim/clearance_grid.h"
+#include "actors/sim/geodesic_field.h"
 #include "actors/sim/map_geometry.h"
 #include "actors/sim/pose_sampler.h"
 #include "lsnav/proto/config.pb.h"
@@ -25,6 +26,8 @@ class NavMap {
   // Shortest path for a robot-sized disc: 8-connected on a 0.1 m grid, so within ~8% of
   // the any-angle length.
   double ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+  // Shortest-path distance to `goal` from anywhere, on the same grid (for shaping).
+  sim::GeodesicField GeodesicTo(const Eigen::Vector2d& goal) const { return {path_grid_, goal}; }
   // A scenario by name, or nullptr.
   const proto::Scenario* FindScenario(const std::string& name) const;
 

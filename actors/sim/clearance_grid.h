@@ -42,9 +42,14 @@ class ClearanceGrid {
 
   double cell_size() const { return cell_size_; }
 
- private:
+  // Raw cell access for searches over the grid (GeodesicField): row-major indices.
+  int width() const { return width_; }
+  int height() const { return height_; }
   int Index(const Eigen::Vector2d& p) const;  // -1 outside the grid
   Eigen::Vector2d Centre(int index) const;
+  bool FreeCell(int index) const { return component_[index] >= 0; }
+
+ private:
   // A* over free cells; fills `parent` (if given) for path recovery.
   double Search(int source, int target, std::vector<int>* parent) const;
 

@@ -163,6 +163,9 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
   reward.Negative("r_collision", o.reward().r_collision());
   reward.Positive("r_goal", o.reward().r_goal());
   reward.NonNegative("distance_rate", o.reward().distance_rate());
+  if (!proto::ShapingDistance_IsValid(o.reward().shaping())) {
+    reward.Fail("shaping", fmt::format("unknown value {}", static_cast<int>(o.reward().shaping())));
+  }
   reward.Check(o.reward().r_false_arrival() <= 0, "r_false_arrival", "must be <= 0",
                o.reward().r_false_arrival());
 
