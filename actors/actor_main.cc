@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "actors/actor/auto_actor_id.h"
 #include "actors/actor/distributed_actor.h"
 #include "common/cli/command_line.h"
 #include "common/logging/process_logger.h"
@@ -27,14 +28,20 @@ int main(int argc, char** argv) {
   lsnav::common::AddLogLevelFlag(&app, &log_level);
   lsnav::actors::ActorIdentity identity;
   std::string status_path;
-  app.add_option("--actor-id", identity.actor_id, "this actor's id, 0 .. num-actors - 1")->capture_default_str();
-  app.add_option("--num-actors", identity.num_actors, "actors sharing the exploration ladder")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  auto* id_option = app.add_option("--actor-id", identity.actor_id,
+                                   "this actor's id, 0 .. num-actors - 1; without it, a hash of the machine, "
+                                   "host name and process, with a hashed exploration rung");
+  auto* count_option = app.add_option("--num-actors", identity.num_actors, "actors sharing the exploration ladder")
+                           ->check(CLI::PositiveNumber)
+                           ->needs(id_option);
+  id_option->needs(count_option);
   app.add_option("--status", status_path, "rewrite this JSON file with the actor's counters every second");
   const int parse_code = lsnav::common::ParseCommandLine(&app, argc, argv);
   if (parse_code >= 0) return parse_code;
-  if (static_cast<int>(identity.actor_id) >= identity.num_actors) {
+  if (id_option->count() == 0) {
+    identity.actor_id = lsnav::actors::AutoActorId();
+    identity.num_actors = 0;
+  } else if (static_cast<int>(identity.actor_id) >= identity.num_actors) {
     std::fprintf(stderr, "--actor-id: must be below --num-actors (%d), got %u\n", identity.num_actors,
                  identity.actor_id);
     return 1;

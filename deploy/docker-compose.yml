@@ -1,8 +1,10 @@
-# One learner and N actors (docker-compose up --scale actor=4). Containers do not share
-# IPC, so Fast DDS runs over UDP only (transport.kind=UDP_ONLY); on one bridge network
-# simple discovery (multicast) finds every peer. For actors on other hosts run the same
-# actor service there with `network_mode: host`, or name a discovery server in
-# transport.discovery_server where multicast does not pass.
+# The learner's host: a Fast DDS discovery server, the learner and any number of actors
+#   docker-compose -f deploy/docker-compose.yml up --scale actor=4
+# Actors on other hosts join with deploy/docker-compose.actors.yml. Every node is
+# deploy/node.sh with deploy/lsnav.env (tests/multihost_test.sh runs the same).
+# Host networking: peers announce their own addresses through the discovery server, and
+# an actor on another host must reach the learner at them, which a compose bridge
+# network's addresses are not. Fast DDS runs over UDP only (containers share no IPC).
 version: "3.8"
 
 x-lsnav: &lsnav
@@ -10,33 +12,32 @@ x-lsnav: &lsnav
     context: ..
     dockerfile: deploy/Dockerfile
   image: lsnav:latest
-  environment:
-    FASTRTPS_DEFAULT_PROFILES_FILE: /lsnav/deploy/fastdds_udp_only.xml
-  networks: [lsnav]
+  env_file: lsnav.env
+  network_mode: host
 
 services:
+  discovery:
+    <<: *lsnav
+    command: ["discovery"]
+
   learner:
     <<: *lsnav
-    command: >
-      lsnav-learner --config configs/paper.textproto --out /runs/latest --minutes 60
-      --set transport.kind=UDP_ONLY --set experiment_id=${LSNAV_EXPERIMENT:-compose}
+    command: ["learner"]
+    environment:
+      LSNAV_DISCOVERY_HOST: 127.0.0.1
     volumes:
       - runs:/runs
+    depends_on: [discovery]
     stop_signal: SIGINT
     stop_grace_period: 2m
 
   actor:
     <<: *lsnav
-    # Every replica takes the same id here; give each its own ladder rung by running
-    # `docker-compose run actor ... --actor-id I --num-actors N` for fine control.
-    command: >
-      lsnav-actor --config configs/paper.textproto --actor-id 0 --num-actors 1
-      --set transport.kind=UDP_ONLY --set experiment_id=${LSNAV_EXPERIMENT:-compose}
+    command: ["actor"]
+    environment:
+      LSNAV_DISCOVERY_HOST: 127.0.0.1
     depends_on: [learner]
     stop_signal: SIGTERM
-
-networks:
-  lsnav: {}
 
 volumes:
   runs: {}

@@ -16,6 +16,7 @@ packages=(
   libcli11-dev                       # subcommands, --help and flag errors for every executable
   libxml2-utils                      # xmllint: tests check that rendered SVGs parse as XML
   iproute2                           # ip netns: multi-host tests
+  nftables                           # nft: the multi-host test blocks multicast inside its namespaces
   docker-compose                     # `docker-compose config` validates deploy/docker-compose.yml in the tests
 )
 

@@ -64,14 +64,31 @@ target_compile_definitions(summary_parity_test PRIVATE ${lsnav_bins})
 add_dependencies(summary_parity_test lsnav lsnav-actor lsnav-learner)
 gtest_discover_tests(summary_parity_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
 
-# The compose file is valid (no Docker engine runs here; this is what can be checked).
-add_test(NAME compose_file_is_valid COMMAND docker-compose -f deploy/docker-compose.yml config -q
+# The compose files are valid (no Docker engine runs here; this is what can be checked),
+# and the runtime image's package list covers every library the executables link.
+add_test(NAME compose_files_are_valid COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compose_test.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(compose_files_are_valid PROPERTIES PASS_REGULAR_EXPRESSION "compose: PASS")
+add_test(NAME runtime_packages_cover_the_executables
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_packages_test.sh $<TARGET_FILE_DIR:lsnav>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(runtime_packages_cover_the_executables PROPERTIES PASS_REGULAR_EXPRESSION "runtime packages: PASS")
+# Its negative control: a list without Box2D must be refused, naming the library.
+add_test(NAME runtime_packages_detect_a_missing_library
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_packages_test.sh $<TARGET_FILE_DIR:lsnav> --without libbox2d2
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(runtime_packages_detect_a_missing_library PROPERTIES
+                     PASS_REGULAR_EXPRESSION "without libbox2d2:.*libbox2d[^ ]* \\(libbox2d2\\)")
 
 # Learner and actor on two network namespaces joined by a veth: UDP between "hosts".
 add_test(NAME multi_host_over_veth COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE_DIR:lsnav>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(multi_host_over_veth PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+
+# Three namespaces, multicast dropped, a discovery server: the compose topology.
+add_test(NAME multihost_discovery_server COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh $<TARGET_FILE_DIR:lsnav>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(multihost_discovery_server PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 PASS_REGULAR_EXPRESSION "multihost: PASS")
 
 # scripts/reproduce.sh --smoke: every experiment trained over DDS, evaluated and tabulated.
 add_test(NAME reproduce_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_smoke_test.sh

@@ -42,7 +42,7 @@ disown
 for _ in $(seq 1 60); do
   sleep 1
   if grep -q '"weights_applied":"[1-9]' "$dir/actor.json" 2>/dev/null &&
-     grep -q '"sequences_received":{"0":"[1-9][0-9][0-9]' "$dir/run/status.json" 2>/dev/null; then
+     grep -q '"sequences_received":{"[0-9]*":"[1-9][0-9][0-9]' "$dir/run/status.json" 2>/dev/null; then
     echo "multi-host: actor acting with $(grep -o '"weights_version":"[0-9]*"' "$dir/actor.json"), learner $(grep -o '"sequences_received":{[^}]*}' "$dir/run/status.json")"
     exit 0
   fi

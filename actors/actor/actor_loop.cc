@@ -33,7 +33,9 @@ ActorLoop::ActorLoop(const proto::ExperimentConfig& config, std::shared_ptr<cons
   status_.set_actor_id(identity.actor_id);
   status_.set_seconds_to_first_weights(-1);
   runner_ = std::make_unique<EnvRunner>(
-      config, std::move(map), ActorEpsilons(options_, static_cast<int>(identity.actor_id), identity.num_actors),
+      config, std::move(map),
+      identity.num_actors > 0 ? ActorEpsilons(options_, static_cast<int>(identity.actor_id), identity.num_actors)
+                              : HashedActorEpsilons(options_, identity.actor_id),
       identity.actor_id, config.seed() * 7919 + identity.actor_id,
       [this](common::Sequence&& sequence) { backlog_.Push(std::move(sequence)); },
       [this](const proto::EpisodeRecord& record, const proto::Trajectory& trajectory) { OnEpisode(record, trajectory); });
@@ -165,7 +167,14 @@ bool ActorLoop::Run(const std::atomic<bool>& stop, std::string* error) {
     Housekeeping(false);
   }
   if (sink_->LearnerPresent()) {
+    // Everything made goes out, paced as ever: one SendPending can leave up to twice
+    // num_envs behind when the publish tokens have run out.
+    const auto deadline = Clock::now() + kFlushTimeout;
     SendPending();
+    while (!backlog_.empty() && sink_->LearnerPresent() && Clock::now() < deadline) {
+      WaitForLearner();
+      SendPending();
+    }
     if (!sink_->Flush(kFlushTimeout)) {
       spdlog::warn("the learner did not take the last sequences within {} s", kFlushTimeout.count());
     }

@@ -20,7 +20,9 @@
 namespace lsnav::actors {
 
 struct ActorIdentity {
-  uint32_t actor_id = 0;  // 0 .. num_actors - 1; also the actor's rung on the epsilon ladder
+  uint32_t actor_id = 0;  // 0 .. num_actors - 1, or any id when num_actors is 0
+  // Actors sharing the epsilon ladder, where actor_id is the rung; 0: not known, and the
+  // rungs come from a hash of actor_id (HashedActorEpsilons).
   int num_actors = 1;
 };
 

@@ -184,7 +184,9 @@ TEST_F(ActorLoopTest, WithoutALearnerItActsOnKeepsTheNewestAndHandsThemOverOnRet
   EXPECT_EQ(status.episodes_held(), 0);
   EXPECT_EQ(static_cast<int64_t>(learner_.episodes()), status.episodes());
   EXPECT_GT(status.sequences_dropped(), 0);
-  EXPECT_FALSE(status.learner_present() && status.backlog() > config.actor().num_envs());
+  // With the learner back, nothing made is left behind at the end.
+  EXPECT_TRUE(status.learner_present());
+  EXPECT_EQ(status.backlog(), 0);
 }
 
 TEST_F(ActorLoopTest, NoWeightsWithinTheTimeoutIsOneClearError) {

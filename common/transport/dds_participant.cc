@@ -5,6 +5,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 
@@ -52,6 +53,15 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
     udp->sendBufferSize = static_cast<uint32_t>(options.socket_buffer_bytes());
     udp->receiveBufferSize = static_cast<uint32_t>(options.socket_buffer_bytes());
     for (const std::string& address : options.udp_interfaces()) udp->interfaceWhiteList.push_back(address);
+    // Measured on Fast DDS 2.9.1 (tests/multihost_test.sh): a discovery-server client
+    // whose whitelist lacks the loopback interface never matches anyone, though its
+    // server and peers are reachable on the listed address. Loopback never leaves the
+    // host, so adding it keeps the whitelist's point: no other network interface.
+    const bool has_loopback = std::find(options.udp_interfaces().begin(), options.udp_interfaces().end(),
+                                        std::string("127.0.0.1")) != options.udp_interfaces().end();
+    if (!options.discovery_server().empty() && !options.udp_interfaces().empty() && !has_loopback) {
+      udp->interfaceWhiteList.push_back("127.0.0.1");
+    }
     qos.transport().user_transports.push_back(udp);
   }
   // A client of the discovery servers named (where multicast does not pass), set on this

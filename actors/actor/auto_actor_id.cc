@@ -1,0 +1,25 @@
+#include "actors/actor/auto_actor_id.h"
+
+#include <unistd.h>
+
+#include <climits>
+#include <fstream>
+
+namespace lsnav::actors {
+
+uint32_t ActorIdFromIdentity(const std::string& machine_id, const std::string& host_name, int64_t pid) {
+  const std::string key = machine_id + '\n' + host_name + '\n' + std::to_string(pid);
+  uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
+  for (unsigned char c : key) h = (h ^ c) * 0x100000001b3ULL;
+  return static_cast<uint32_t>((h ^ (h >> 32)) & 0x7fffffffU);
+}
+
+uint32_t AutoActorId() {
+  std::string machine_id;
+  std::ifstream("/etc/machine-id") >> machine_id;  // absent in many containers: the host name decides
+  char host[HOST_NAME_MAX + 1] = {};
+  gethostname(host, sizeof(host) - 1);
+  return ActorIdFromIdentity(machine_id, host, static_cast<int64_t>(getpid()));
+}
+
+}  // namespace lsnav::actors
