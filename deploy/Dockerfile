@@ -18,4 +18,4 @@ COPY --from=build /lsnav/models models
 COPY --from=build /lsnav/deploy deploy
 # The learner's run directory; mount a volume here to keep checkpoints.
 VOLUME /runs
-ENTRYPOINT ["deploy/node.sh"]
+ENTRYPOINT ["/lsnav/deploy/node.sh"]
