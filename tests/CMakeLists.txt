@@ -80,6 +80,11 @@ add_test(NAME runtime_packages_detect_a_missing_library
 set_tests_properties(runtime_packages_detect_a_missing_library PROPERTIES
                      PASS_REGULAR_EXPRESSION "without libbox2d2:.*libbox2d[^ ]* \\(libbox2d2\\)")
 
+# deploy/security/make-keys.sh: signed identities, governance and permissions.
+add_test(NAME dds_keys_are_made_and_signed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_keys_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(dds_keys_are_made_and_signed PROPERTIES PASS_REGULAR_EXPRESSION "dds keys: PASS")
+
 # Learner and actor on two network namespaces joined by a veth: UDP between "hosts".
 add_test(NAME multi_host_over_veth COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE_DIR:lsnav>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
