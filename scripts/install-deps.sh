@@ -17,6 +17,7 @@ packages=(
   libxml2-utils                      # xmllint: tests check that rendered SVGs parse as XML
   iproute2                           # ip netns: multi-host tests
   nftables                           # nft: the multi-host test blocks multicast inside its namespaces
+  openssl                            # deploy/security/make-keys.sh: the DDS Security CA, identities and signed documents
   docker-compose                     # `docker-compose config` validates deploy/docker-compose.yml in the tests
 )
 
