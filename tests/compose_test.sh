@@ -15,8 +15,10 @@ services=$(docker-compose -f "$main" config --services | sort | tr '\n' ' ')
 LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$actors" config -q || fail "$actors is refused"
 services=$(LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$actors" config --services | tr '\n' ' ')
 [ "$services" = "actor " ] || fail "$actors has services '$services', want only actor"
-LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$actors" config | grep -q "LSNAV_DISCOVERY_HOST: 192.0.2.1" ||
-  fail "$actors does not point its actors at LSNAV_LEARNER_HOST"
+# Captured first: `grep -q` on the pipe would close it early, and pipefail would count
+# docker-compose's SIGPIPE as a failure.
+resolved=$(LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$actors" config)
+grep -q "LSNAV_DISCOVERY_HOST: 192.0.2.1" <<<"$resolved" || fail "$actors does not point its actors at LSNAV_LEARNER_HOST"
 message=$(env -u LSNAV_LEARNER_HOST docker-compose -f "$actors" config -q 2>&1) && fail "$actors accepted without LSNAV_LEARNER_HOST"
 grep -q "LSNAV_LEARNER_HOST" <<<"$message" || fail "no LSNAV_LEARNER_HOST in the error: $message"
 

@@ -43,7 +43,7 @@ fail() {
   exit 1
 }
 # A JSON field's value (as protobuf's JSON prints it: 64-bit integers quoted).
-field() { grep -o "\"$2\":\"\?[^,\"}]*" "$1" 2>/dev/null | head -1 | sed 's/.*:"\?//'; }
+field() { grep -o "\"$2\":\"\?[^,\"}]*" "$1" 2>/dev/null | sed -n '1s/.*:"\?//p'; }
 # An entry of one of a JSON file's maps: map_entry FILE MAP KEY.
 map_entry() { grep -o "\"$2\":{[^}]*}" "$1" 2>/dev/null | grep -o "\"$3\":\"[0-9]*" | sed 's/.*:"//'; }
 wait_for() {  # seconds, description, test command...

@@ -43,11 +43,12 @@ awk -F'\t' '
   }' "$scratch/db" "$scratch/wanted" >"$scratch/closure" 2>"$scratch/kib"
 
 for exe in "${executables[@]}"; do
-  if ldd "$exe" | grep -q "not found"; then
-    echo "runtime packages: FAIL: $exe has unresolved libraries: $(ldd "$exe" | grep "not found" | tr '\n' ' ')" >&2
+  linked=$(ldd "$exe")
+  if grep -q "not found" <<<"$linked"; then
+    echo "runtime packages: FAIL: $exe has unresolved libraries: $(grep "not found" <<<"$linked" | tr '\n' ' ')" >&2
     exit 1
   fi
-  ldd "$exe" | awk -v exe="$(basename "$exe")" '/=> \//{print $3 "\t" exe}'
+  awk -v exe="$(basename "$exe")" '/=> \//{print $3 "\t" exe}' <<<"$linked"
 done | sort -u >"$scratch/libs"
 # The owning package of each library, by its real path (Debian 12 has merged /usr, and
 # dpkg knows some files by their /lib path): one dpkg -S for all, one more for the rest.
