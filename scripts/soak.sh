@@ -45,7 +45,7 @@ log() { echo "soak $(printf '%5d' "$(now)")s: $*" | tee -a "$out/soak.log"; }
 rss() { awk '/VmRSS/ { print $2 / 1024 }' "/proc/$1/status" 2>/dev/null || echo 0; }  # MB
 
 # json FILE FIELD: a number or string field of a one-line JSON object.
-json() { grep -o "\"$2\":\"\?[^,\"}]*" "$1" | head -1 | sed 's/.*:"\?//'; }
+json() { grep -o "\"$2\":\"\?[^,\"}]*" "$1" | sed -n '1s/.*:"\?//p'; }
 
 start_learner() {  # $1: extra arguments (--resume DIR or --out DIR)
   "$bin/lsnav-learner" --config configs/paper.textproto "${overrides[@]}" "$@" \

@@ -131,7 +131,7 @@ wait_for 30 "the learner publishing trained weights" trained
 current=$(field "$dir/run/status.json" weights_version)
 start actor2 2 actor --status "$dir/actor2.json"
 wait_for 15 "host 2 exchanging with the learner" has_exchange actor2
-first=$(grep -o 'acting with weights v[0-9]* after [0-9.]* s' "$dir/actor2.log" | head -1)
+first=$(grep -o 'acting with weights v[0-9]* after [0-9.]* s' "$dir/actor2.log" | sed -n 1p)
 version=$(sed 's/.*weights v\([0-9]*\).*/\1/' <<<"$first")
 seconds=$(sed 's/.* after \([0-9.]*\) s/\1/' <<<"$first")
 [ "$version" -ge "$current" ] || fail "host 2 started on weights v$version, older than the learner's v$current"
