@@ -15,11 +15,15 @@ uint32_t ActorIdFromIdentity(const std::string& machine_id, const std::string& h
 }
 
 uint32_t AutoActorId() {
-  std::string machine_id;
-  std::ifstream("/etc/machine-id") >> machine_id;  // absent in many containers: the host name decides
+  // 32 hex digits; absent in many containers, where the host name decides. Read at most
+  // 64 characters, whatever the file holds.
+  char machine_id[65] = {};
+  std::ifstream("/etc/machine-id").read(machine_id, sizeof(machine_id) - 1);
+  std::string machine(machine_id);
+  machine.erase(machine.find_last_not_of(" \t\r\n") + 1);  // the file ends in a newline
   char host[HOST_NAME_MAX + 1] = {};
   gethostname(host, sizeof(host) - 1);
-  return ActorIdFromIdentity(machine_id, host, static_cast<int64_t>(getpid()));
+  return ActorIdFromIdentity(machine, host, static_cast<int64_t>(getpid()));
 }
 
 }  // namespace lsnav::actors

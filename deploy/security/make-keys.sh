@@ -67,11 +67,17 @@ topic_rule() {
         </topic_rule>
 RULE
 }
-{
-  cat <<HEAD
+# dds_open SCHEMA: a DDS Security document's preamble, up to its <dds> element.
+dds_open() {
+  cat <<OPEN
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_$1.xsd">
+OPEN
+}
+{
+  dds_open governance
+  cat <<HEAD
   <domain_access_rules>
     <domain_rule>
       <domains><id>$domain</id></domains>
@@ -117,12 +123,8 @@ GRANT
 GRANT
 }
 {
-  cat <<HEAD
-<?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
-  <permissions>
-HEAD
+  dds_open permissions
+  echo "  <permissions>"
   grant learner "$(subject learner)" "lsnav_weights lsnav_ingest_progress" "lsnav_sequences lsnav_episode_stats"
   grant actor "$(subject actor)" "lsnav_sequences lsnav_episode_stats" "lsnav_weights lsnav_ingest_progress"
   cat <<TAIL
