@@ -108,6 +108,12 @@ void PrintSystem(const proto::SystemBenchmark& r) {
   std::printf("), x%.2f over the whole runs; weights latency p50 %.2f ms, p99 %.2f ms (%d samples)\n",
               r.dds_over_inprocess_whole_run(), r.weights_latency_p50_ms(), r.weights_latency_p99_ms(),
               r.weights_latency_samples());
+  if (r.secure_over_plain_per_repeat_size() == 0) return;
+  std::printf("  %d actors + DDS Security  steady env steps/s %4.0f: x%.2f of plain (rounds:", r.actors(),
+              r.secure_steady_env_steps_per_s(), r.secure_over_plain());
+  for (double ratio : r.secure_over_plain_per_repeat()) std::printf(" %.2f", ratio);
+  std::printf("); weights latency p50 %.2f ms, p99 %.2f ms (%d samples)\n", r.secure_weights_latency_p50_ms(),
+              r.secure_weights_latency_p99_ms(), r.secure_weights_latency_samples());
 }
 
 }  // namespace
@@ -131,16 +137,21 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       },
       PrintLearner);
   auto repeats = std::make_shared<int>(3);
+  auto security_keys = std::make_shared<std::string>();
   CLI::App* system = AddBenchmark<proto::SystemBenchmark>(
       bench, exit_code, "system", "learner + 1, 2, 4 actor processes over Fast DDS against in-process training",
       "--seconds", "seconds per run", 20,
-      [repeats](const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* r, std::string* error) {
-        return launch::RunSystemBenchmark(config, seconds, *repeats, r, error);
+      [repeats, security_keys](const proto::ExperimentConfig& config, int seconds, proto::SystemBenchmark* r,
+                               std::string* error) {
+        return launch::RunSystemBenchmark(config, seconds, *repeats, *security_keys, r, error);
       },
       PrintSystem);
   system->add_option("--repeats", *repeats, "rounds of all the runs; the figures are medians")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  system->add_option("--security-keys", *security_keys,
+                     "deploy/security/make-keys.sh's directory: also run 2 actors with DDS Security on, each round")
+      ->check(CLI::ExistingDirectory);
 }
 
 }  // namespace lsnav::cli

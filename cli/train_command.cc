@@ -22,6 +22,7 @@ struct TrainFlags {
   int actors = 2;
   std::string map;
   std::string out = "runs/latest";
+  std::string security_keys;
   learner::TrainingBudget budget;
 };
 
@@ -44,6 +45,7 @@ int Run(const TrainFlags& flags) {
     options.actors = flags.actors;
     options.budget = flags.budget;
     options.out_dir = flags.out;
+    options.security_keys = flags.security_keys;
     launch::DistributedTrainingResult result;
     ok = launch::RunDistributedTraining(config, options, g_stop, &result, &error);
     summary = result.summary;
@@ -72,6 +74,10 @@ void AddTrainCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--minutes", flags->budget.minutes, "wall-clock budget")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--updates", flags->budget.max_updates, "stop after this many learner updates (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--security-keys", flags->security_keys,
+                  "DDS Security on, each process with its role's keys from this directory (deploy/security/make-keys.sh)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes("--inprocess");
   cmd->add_option("--target-success", flags->budget.target_success_rate,
                   "stop once the last-100 success rate reaches this")->check(CLI::Range(0.0, 1.0));
   cmd->callback([flags, exit_code] { *exit_code = Run(*flags); });

@@ -2,6 +2,8 @@
 # variable:
 #   LSNAV_LEARNER_HOST=10.0.0.5 docker-compose -f deploy/docker-compose.actors.yml up --scale actor=4
 # Each actor derives its own id and exploration rung; nothing is numbered by hand.
+# LSNAV_SECURITY=on, with this host's copy of the keys (ca.pem, actor.pem, actor.key and
+# the two .p7s) in deploy/security/keys, joins a secured learner.
 version: "3.8"
 
 services:
@@ -13,6 +15,9 @@ services:
     env_file: lsnav.env
     network_mode: host
     command: ["actor"]
+    volumes:
+      - ./security/keys:/lsnav/deploy/security/keys:ro
     environment:
-      LSNAV_DISCOVERY_HOST: ${LSNAV_LEARNER_HOST:?set LSNAV_LEARNER_HOST to the learner host's address}
+      LSNAV_LEARNER_HOST: ${LSNAV_LEARNER_HOST:?set LSNAV_LEARNER_HOST to the learner host's address}
+      LSNAV_SECURITY: ${LSNAV_SECURITY:-off}
     stop_signal: SIGTERM

@@ -5,6 +5,8 @@
 # Host networking: peers announce their own addresses through the discovery server, and
 # an actor on another host must reach the learner at them, which a compose bridge
 # network's addresses are not. Fast DDS runs over UDP only (containers share no IPC).
+# LSNAV_SECURITY=on (keys from deploy/security/make-keys.sh, mounted read-only) turns on
+# DDS Security; the discovery server then exits, as Fast DDS 2.9 cannot secure it.
 version: "3.8"
 
 x-lsnav: &lsnav
@@ -14,18 +16,24 @@ x-lsnav: &lsnav
   image: lsnav:latest
   env_file: lsnav.env
   network_mode: host
+  volumes:
+    - ./security/keys:/lsnav/deploy/security/keys:ro
 
 services:
   discovery:
     <<: *lsnav
     command: ["discovery"]
+    environment:
+      LSNAV_SECURITY: ${LSNAV_SECURITY:-off}
 
   learner:
     <<: *lsnav
     command: ["learner"]
     environment:
-      LSNAV_DISCOVERY_HOST: 127.0.0.1
+      LSNAV_LEARNER_HOST: 127.0.0.1
+      LSNAV_SECURITY: ${LSNAV_SECURITY:-off}
     volumes:
+      - ./security/keys:/lsnav/deploy/security/keys:ro
       - runs:/runs
     depends_on: [discovery]
     stop_signal: SIGINT
@@ -35,7 +43,8 @@ services:
     <<: *lsnav
     command: ["actor"]
     environment:
-      LSNAV_DISCOVERY_HOST: 127.0.0.1
+      LSNAV_LEARNER_HOST: 127.0.0.1
+      LSNAV_SECURITY: ${LSNAV_SECURITY:-off}
     depends_on: [learner]
     stop_signal: SIGTERM
 

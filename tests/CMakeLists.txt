@@ -42,6 +42,14 @@ add_executable(distributed_test distributed_test.cc)
 target_link_libraries(distributed_test PRIVATE lsnav_child_process lsnav_transport lsnav_transport_testing lsnav_common lsnav_test_process
                       GTest::gtest_main)
 target_compile_definitions(distributed_test PRIVATE ${lsnav_bins})
+# DDS Security with real processes and real keys: CTest names start with "security.".
+add_executable(security_test security_test.cc)
+target_link_libraries(security_test PRIVATE lsnav_child_process lsnav_transport lsnav_transport_testing lsnav_common
+                      lsnav_test_process GTest::gtest_main)
+target_compile_definitions(security_test PRIVATE ${lsnav_bins})
+add_dependencies(security_test lsnav-actor lsnav-learner)
+gtest_discover_tests(security_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "security." DISCOVERY_TIMEOUT 60
+                     PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
 add_executable(episode_flood tools/episode_flood.cc)
 target_link_libraries(episode_flood PRIVATE lsnav_transport_testing lsnav_transport lsnav_common)
 target_compile_definitions(distributed_test PRIVATE LSNAV_EPISODE_FLOOD_BIN="$<TARGET_FILE:episode_flood>")

@@ -18,7 +18,16 @@ services=$(LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$actors" config --ser
 # Captured first: `grep -q` on the pipe would close it early, and pipefail would count
 # docker-compose's SIGPIPE as a failure.
 resolved=$(LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$actors" config)
-grep -q "LSNAV_DISCOVERY_HOST: 192.0.2.1" <<<"$resolved" || fail "$actors does not point its actors at LSNAV_LEARNER_HOST"
+grep -q "LSNAV_LEARNER_HOST: 192.0.2.1" <<<"$resolved" || fail "$actors does not point its actors at LSNAV_LEARNER_HOST"
+# Security is off unless asked for, and then every node of both files has it.
+grep -q 'LSNAV_SECURITY: "off"' <<<"$resolved" || fail "$actors does not default LSNAV_SECURITY to off"
+for file in "$main" "$actors"; do
+  on=$(LSNAV_SECURITY=on LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$file" config)
+  nodes=$(grep -c 'LSNAV_SECURITY: "on"' <<<"$on" || true)
+  want=$(LSNAV_LEARNER_HOST=192.0.2.1 docker-compose -f "$file" config --services | wc -l)
+  [ "$nodes" = "$want" ] || fail "$file: LSNAV_SECURITY=on reaches $nodes of $want services"
+  grep -q "/lsnav/deploy/security/keys" <<<"$on" || fail "$file does not mount the keys"
+done
 message=$(env -u LSNAV_LEARNER_HOST docker-compose -f "$actors" config -q 2>&1) && fail "$actors accepted without LSNAV_LEARNER_HOST"
 grep -q "LSNAV_LEARNER_HOST" <<<"$message" || fail "no LSNAV_LEARNER_HOST in the error: $message"
 

@@ -9,7 +9,10 @@
 #   3. host 2, joining late, gets the current weights within 2 s of starting;
 #   4. host 1, killed (SIGKILL) and restarted, rejoins;
 #   5. after a clean stop, every live actor's sent == the learner's received, per
-#      actor id, and the ids are distinct.
+#      actor id, and the ids are distinct;
+#   6. the secure mode (LSNAV_SECURITY=on, keys from deploy/security/make-keys.sh): with
+#      no discovery server, host 1's actor reaches the learner as its initial peer, and
+#      sent == received again.
 # Usage: multihost_test.sh BIN_DIR, from the repository root, as root. Tears everything down.
 set -euo pipefail
 bin=$(cd "$1" && pwd)
@@ -85,7 +88,7 @@ set -a
 source deploy/lsnav.env
 set +a
 export PATH="$bin:$PATH" LSNAV_EXPERIMENT=multihost$id LSNAV_RUN_DIR="$dir/run" LSNAV_MINUTES=3
-export LSNAV_DISCOVERY_HOST=${net}1
+export LSNAV_LEARNER_HOST=${net}1
 
 # start NAME HOST_INDEX ROLE [flags...]: deploy/node.sh ROLE on that host, under its own
 # host name (a UTS namespace), as a container would be; its pid goes to $dir/NAME.pid.
@@ -162,4 +165,21 @@ for a in actor1 actor2; do
 done
 [ "${ids[0]}" != "${ids[1]}" ] && [ "${ids[0]}" != "$old_id" ] && [ "${ids[1]}" != "$old_id" ] ||
   fail "actor ids are not distinct: ${ids[*]} $old_id"
+
+# 6. The secure mode: a new run, the discovery server stopped, DDS Security on.
+stop discovery TERM
+deploy/security/make-keys.sh --out "$dir/keys" --domain "$LSNAV_DOMAIN" --days 1 >/dev/null
+export LSNAV_SECURITY=on LSNAV_KEYS_DIR="$dir/keys" LSNAV_RUN_DIR="$dir/secure" LSNAV_EXPERIMENT=multihost${id}s
+rm -f "$dir/actor1.json"
+start learner 0 learner --drain-timeout 1
+start actor1 1 actor --status "$dir/actor1.json"
+received_from() { map_entry "$dir/secure/status.json" sequences_received "$(field "$dir/$1.json" actor_id)"; }
+wait_for 20 "host 1 exchanging with the secured learner, its initial peer" has_exchange actor1
+stop actor1 INT
+stop learner INT
+aid=$(field "$dir/actor1.json" actor_id)
+sent=$(field "$dir/actor1.json" sequences_sent)
+got=$(map_entry "$dir/secure/summary.json" sequences_received "$aid")
+[ -n "$sent" ] && [ "$sent" = "$got" ] || fail "secured actor $aid sent $sent sequences, the learner received ${got:-none}"
+echo "multihost: secure mode without a discovery server: actor $aid sent $sent, learner received $got"
 echo "multihost: PASS"

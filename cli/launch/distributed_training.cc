@@ -11,6 +11,7 @@
 #include "cli/launch/child_process.h"
 #include "cli/launch/notify_pipe.h"
 #include "common/cli/json_output.h"
+#include "common/config/security_keys.h"
 #include "common/io/output_file.h"
 
 namespace lsnav::cli::launch {
@@ -63,17 +64,26 @@ bool RunDistributedTraining(const proto::ExperimentConfig& base, const Distribut
   auto learner_state = NotifyPipe::Create(error);
   if (learner_state == nullptr) return false;
   learner_args.insert(learner_args.end(), {"--notify-fd", "3"});
+  // Each role gets its own DDS Security credentials when the launch has keys.
+  auto add_credentials = [&](const std::string& role, std::vector<std::string>* args) {
+    if (options.security_keys.empty()) return;
+    for (const auto& flag : common::SecurityOverrides(common::SecurityKeys(options.security_keys, role))) {
+      args->push_back(flag);
+    }
+  };
+  add_credentials("learner", &learner_args);
   auto learner = ChildProcess::Spawn("learner", learner_args, options.learner_log_to_file ? dir + "/learner.log" : "",
                                      error, learner_state->write_fd());
   if (learner == nullptr) return false;
   learner_state->CloseWriteEnd();
   std::vector<std::unique_ptr<ChildProcess>> actors;
   for (int i = 0; i < options.actors; ++i) {
-    auto actor = ChildProcess::Spawn(
-        "actor " + std::to_string(i),
-        {SiblingBinary("lsnav-actor"), "--config", config_path, "--actor-id", std::to_string(i), "--num-actors",
-         std::to_string(options.actors), "--status", dir + "/actor_" + std::to_string(i) + ".json"},
-        dir + "/actor_" + std::to_string(i) + ".log", error);
+    std::vector<std::string> actor_args = {SiblingBinary("lsnav-actor"), "--config", config_path, "--actor-id",
+                                           std::to_string(i), "--num-actors", std::to_string(options.actors),
+                                           "--status", dir + "/actor_" + std::to_string(i) + ".json"};
+    add_credentials("actor", &actor_args);
+    auto actor = ChildProcess::Spawn("actor " + std::to_string(i), actor_args,
+                                     dir + "/actor_" + std::to_string(i) + ".log", error);
     if (actor == nullptr) return false;
     actors.push_back(std::move(actor));
   }

@@ -15,6 +15,9 @@ struct DistributedTrainingOptions {
   learner::TrainingBudget budget;
   std::string out_dir;
   bool learner_log_to_file = false;  // else its progress lines go to this process's stderr
+  // A directory of deploy/security/make-keys.sh's keys: DDS Security on, the learner and
+  // the actors with their own role's credentials. Empty: the config's transport.security.
+  std::string security_keys;
 };
 
 struct DistributedTrainingResult {

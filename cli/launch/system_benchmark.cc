@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -34,8 +35,8 @@ double Median(const std::vector<double>& values) { return common::Quantile(value
 
 }  // namespace
 
-bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int repeats, proto::SystemBenchmark* r,
-                        std::string* error) {
+bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int repeats,
+                        const std::string& security_keys, proto::SystemBenchmark* r, std::string* error) {
   const std::string scratch = (std::filesystem::temp_directory_path() / ("lsnav-bench-" + std::to_string(getpid()))).string();
   const std::atomic<bool> never{false};
   learner::TrainingBudget budget;
@@ -49,6 +50,7 @@ bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int 
   Samples inprocess;
   std::vector<Samples> distributed(actor_counts.size());
   std::vector<double> latencies, ratios, whole_run_ratios;
+  std::vector<double> secure_steady, secure_latencies, secure_ratios;
   // Repeats interleave the configurations, so that a slow spell of this shared machine
   // lands on all of them rather than on one.
   for (int repeat = 0; repeat < repeats; ++repeat) {
@@ -92,6 +94,28 @@ bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int 
       ratios.push_back(s.steady_env_steps.back() / inprocess.steady_env_steps.back());
       whole_run_ratios.push_back(s.env_steps.back() / inprocess.env_steps.back());
     }
+    if (security_keys.empty()) continue;
+    DistributedTrainingOptions options;
+    options.actors = kHeadlineActors;
+    options.budget = budget;
+    options.out_dir = dir + "/secure";
+    options.learner_log_to_file = true;
+    options.security_keys = security_keys;
+    DistributedTrainingResult run;
+    if (!RunDistributedTraining(config, options, never, &run, error)) return false;
+    if (run.summary.sequences_per_s() <= 0) {
+      *error = "bench system: the secure run moved no sequences (do the keys in " + security_keys +
+               " name transport.domain_id " + std::to_string(config.transport().domain_id()) + "? see " +
+               options.out_dir + "/learner.log)";
+      return false;
+    }
+    secure_steady.push_back(run.summary.steady_env_steps_per_s());
+    for (const auto& status : run.actors) {
+      secure_latencies.insert(secure_latencies.end(), status.weights_latency_ms().begin(),
+                              status.weights_latency_ms().end());
+    }
+    const size_t plain = std::find(actor_counts.begin(), actor_counts.end(), kHeadlineActors) - actor_counts.begin();
+    secure_ratios.push_back(secure_steady.back() / distributed[plain].steady_env_steps.back());
   }
 
   r->set_inprocess_env_steps_per_s(Median(inprocess.env_steps));
@@ -126,6 +150,14 @@ bool RunSystemBenchmark(const proto::ExperimentConfig& config, int seconds, int 
   r->set_weights_latency_p99_ms(common::Quantile(latencies, 0.99));
   r->set_weights_latency_samples(static_cast<int>(latencies.size()));
   for (double ratio : ratios) r->add_dds_over_inprocess_per_repeat(ratio);
+  if (!security_keys.empty()) {
+    r->set_secure_steady_env_steps_per_s(Median(secure_steady));
+    for (double ratio : secure_ratios) r->add_secure_over_plain_per_repeat(ratio);
+    r->set_secure_over_plain(Median(secure_ratios));
+    r->set_secure_weights_latency_p50_ms(common::Quantile(secure_latencies, 0.5));
+    r->set_secure_weights_latency_p99_ms(common::Quantile(secure_latencies, 0.99));
+    r->set_secure_weights_latency_samples(static_cast<int>(secure_latencies.size()));
+  }
   r->set_dds_over_inprocess(Median(ratios));
   r->set_dds_over_inprocess_whole_run(Median(whole_run_ratios));
   std::error_code ec;

@@ -307,6 +307,27 @@ void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
   for (const std::string& address : o.udp_interfaces()) {
     if (!IsIpv4(address)) r.Fail("udp_interfaces", "must be IPv4 addresses, got " + QuotedValue(address));
   }
+  for (const std::string& address : o.initial_peers()) {
+    if (!IsIpv4(address)) r.Fail("initial_peers", "must be IPv4 addresses, got " + QuotedValue(address));
+  }
+  if (!o.initial_peers().empty() && !o.discovery_server().empty()) {
+    r.Fail("initial_peers", "must be empty when transport.discovery_server is set (one way of discovery)");
+  }
+  if (!o.initial_peers().empty() && o.kind() == proto::SHM_ONLY) {
+    r.Fail("initial_peers", "needs UDP (transport.kind SHM_ONLY has none)");
+  }
+  if (o.has_security()) {
+    const proto::SecurityOptions& s = o.security();
+    const std::pair<const char*, const std::string*> files[] = {{"identity_ca", &s.identity_ca()},
+                                                                {"certificate", &s.certificate()},
+                                                                {"private_key", &s.private_key()},
+                                                                {"governance", &s.governance()},
+                                                                {"permissions", &s.permissions()}};
+    // Half a security set-up would fail later with only Fast DDS's generic error.
+    for (const auto& [field, path] : files) {
+      if (path->empty()) r.Sub("security").Fail(field, "must name a file when transport.security is set");
+    }
+  }
 }
 
 }  // namespace

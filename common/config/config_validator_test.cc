@@ -105,6 +105,20 @@ TEST(ConfigValidator, RangesAndEnums) {
   config = PaperConfig();
   config.mutable_transport()->set_discovery_server("nohost");
   EXPECT_EQ(OnlyError(config), "transport.discovery_server: must be host:port, got 'nohost'");
+
+  config = PaperConfig();
+  proto::SecurityOptions* security = config.mutable_transport()->mutable_security();
+  security->set_identity_ca("ca.pem");
+  security->set_certificate("actor.pem");
+  security->set_private_key("actor.key");
+  security->set_governance("governance.p7s");
+  EXPECT_EQ(OnlyError(config), "transport.security.permissions: must name a file when transport.security is set");
+
+  config = PaperConfig();
+  config.mutable_transport()->add_initial_peers("10.0.0.1");
+  config.mutable_transport()->set_discovery_server("10.0.0.2:11652");
+  EXPECT_EQ(OnlyError(config),
+            "transport.initial_peers: must be empty when transport.discovery_server is set (one way of discovery)");
 }
 
 TEST(ConfigValidator, EmptyConfigReportsEveryComponent) {

@@ -2,6 +2,7 @@
 
 // Internal to common/transport: the Fast DDS objects a DdsParticipant owns.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -12,15 +13,22 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <memory>
+
 #include "common/transport/dds_drops.h"
 #include "common/transport/dds_participant.h"
 
 namespace lsnav::common {
 
 struct DdsParticipant::Entities {
+  // Outlives the participant it listens to (declared first, destroyed last).
+  std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> listener;
   eprosima::fastdds::dds::DomainParticipant* participant = nullptr;
   eprosima::fastdds::dds::Publisher* publisher = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber = nullptr;
+  // The id this process holds while the participant lives (-1: Fast DDS chose it).
+  int domain_id = 0;
+  int participant_id = -1;
 };
 
 // A generated type support whose failures to deserialize are counted (DdsDrops

@@ -62,6 +62,7 @@ struct HostilePeer::Impl : public dds::DataReaderListener {
         if (!info.valid_data) continue;
         std::lock_guard<std::mutex> lock(mutex);
         learner_session = w.session();
+        ++weights_heard[w.session()];
       }
     } else if (reader == sequence_reader) {
       lsnav::dds::SequenceSample s;
@@ -85,7 +86,9 @@ struct HostilePeer::Impl : public dds::DataReaderListener {
   dds::DataReader* sequence_reader = nullptr;
   mutable std::mutex mutex;
   uint64_t learner_session = 0;
+  std::map<uint64_t, int64_t> weights_heard;  // by the sender's session
   std::map<uint64_t, ActorSession> actors;
+  std::vector<std::string> refused;
 };
 
 HostilePeer::HostilePeer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -139,8 +142,17 @@ std::unique_ptr<HostilePeer> HostilePeer::Create(const proto::TransportOptions& 
     Loud(&qos);
     impl->raw = r.publisher->create_datawriter(raw_topic, qos);
   }
-  if (!impl->raw || !impl->sequences || !impl->weights || !impl->progress || !impl->episodes || !impl->weights_reader ||
-      !impl->sequence_reader) {
+  const std::pair<const char*, const void*> endpoints[] = {
+      {"lsnav_sequences writer", impl->sequences},     {"lsnav_sequences raw writer", impl->raw},
+      {"lsnav_weights writer", impl->weights},         {"lsnav_ingest_progress writer", impl->progress},
+      {"lsnav_episode_stats writer", impl->episodes},  {"lsnav_weights reader", impl->weights_reader},
+      {"lsnav_sequences reader", impl->sequence_reader}};
+  for (const auto& [name, endpoint] : endpoints) {
+    if (endpoint == nullptr) impl->refused.push_back(name);
+  }
+  // With DDS Security the permissions decide which endpoints exist, which is what a test
+  // of them probes; without it, every one must.
+  if (!impl->refused.empty() && !transport.has_security()) {
     *error = "hostile peer: cannot create its endpoints";
     return nullptr;
   }
@@ -156,7 +168,7 @@ bool HostilePeer::SendSequence(const SequenceHeader& h, const Sequence& b) {
   s.session(h.session);
   s.sequence_number(h.sequence_number);
   FillSequenceBody(b, &s);
-  return impl_->sequences->write(&s);
+  return impl_->sequences != nullptr && impl_->sequences->write(&s);
 }
 
 bool HostilePeer::SendWeights(const std::string& experiment_id, uint64_t layout_hash, uint64_t session,
@@ -168,7 +180,7 @@ bool HostilePeer::SendWeights(const std::string& experiment_id, uint64_t layout_
   w.version(version);
   w.layout_hash(layout_hash);
   w.values(values);
-  return impl_->weights->write(&w);
+  return impl_->weights != nullptr && impl_->weights->write(&w);
 }
 
 bool HostilePeer::SendProgress(const std::string& experiment_id, uint64_t learner_session,
@@ -179,7 +191,7 @@ bool HostilePeer::SendProgress(const std::string& experiment_id, uint64_t learne
   p.learner_session(learner_session);
   p.actor_sessions(actor_sessions);
   p.taken(taken);
-  return impl_->progress->write(&p);
+  return impl_->progress != nullptr && impl_->progress->write(&p);
 }
 
 bool HostilePeer::SendEpisode(const std::string& experiment_id, uint32_t actor_id, uint64_t session,
@@ -189,7 +201,7 @@ bool HostilePeer::SendEpisode(const std::string& experiment_id, uint32_t actor_i
   s.schema_version(kSchemaVersion);
   s.actor_id(actor_id);
   s.session(session);
-  return FillEpisodeRecord(r, &s) && impl_->episodes->write(&s);
+  return impl_->episodes != nullptr && FillEpisodeRecord(r, &s) && impl_->episodes->write(&s);
 }
 
 bool HostilePeer::SendRawSequence(const std::vector<uint8_t>& cdr) {
@@ -209,6 +221,13 @@ uint64_t HostilePeer::LearnerSession() const {
   return impl_->learner_session;
 }
 
+std::map<uint64_t, int64_t> HostilePeer::WeightsHeardBySession() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->weights_heard;
+}
+
+const std::vector<std::string>& HostilePeer::RefusedEndpoints() const { return impl_->refused; }
+
 std::vector<HostilePeer::ActorSession> HostilePeer::ActorSessions() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   std::vector<ActorSession> out;
@@ -219,6 +238,7 @@ std::vector<HostilePeer::ActorSession> HostilePeer::ActorSessions() const {
 int HostilePeer::HeardWriters() const {
   int n = 0;
   for (dds::DataReader* r : {impl_->weights_reader, impl_->sequence_reader}) {
+    if (r == nullptr) continue;
     dds::SubscriptionMatchedStatus status;
     r->get_subscription_matched_status(status);
     n += status.current_count;
@@ -228,8 +248,10 @@ int HostilePeer::HeardWriters() const {
 
 int HostilePeer::Matched(Topic topic) const {
   dds::DataWriter* writers[] = {impl_->sequences, impl_->raw, impl_->weights, impl_->progress, impl_->episodes};
+  dds::DataWriter* writer = writers[static_cast<int>(topic)];
+  if (writer == nullptr) return 0;
   dds::PublicationMatchedStatus status;
-  writers[static_cast<int>(topic)]->get_publication_matched_status(status);
+  writer->get_publication_matched_status(status);
   return status.current_count;
 }
 

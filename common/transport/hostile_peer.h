@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +18,9 @@ namespace lsnav::common {
 // check that no sample can crash, poison, stall or fake a run.
 class HostilePeer {
  public:
-  // Joins `experiment_id`'s partition (or `partition` if given) on the transport.
+  // Joins `experiment_id`'s partition (or `partition` if given) on the transport. With
+  // transport.security, the endpoints its permissions refuse are left out (see
+  // RefusedEndpoints) and sending on them fails.
   static std::unique_ptr<HostilePeer> Create(const proto::TransportOptions& transport, const std::string& experiment_id,
                                              std::string* error, const std::string& partition = "");
   ~HostilePeer();
@@ -45,6 +48,11 @@ class HostilePeer {
   // What it overheard: the newest learner session (from weights) and actor sessions
   // with their actor ids and newest numbers (from sequences); 0 / empty until heard.
   uint64_t LearnerSession() const;
+  // Weights samples it has taken, by the session they carry (its own writer's included:
+  // a participant's reader matches its own writer).
+  std::map<uint64_t, int64_t> WeightsHeardBySession() const;
+  // Its endpoints DDS Security refused to create, as "lsnav_weights writer".
+  const std::vector<std::string>& RefusedEndpoints() const;
   struct ActorSession {
     uint32_t actor_id = 0;
     uint64_t session = 0;
