@@ -34,6 +34,7 @@ target_link_libraries(lsnav_common PUBLIC lsnav_proto spdlog::spdlog CLI11::CLI1
 
 # The Fast DDS layer: participant, QoS and typed channels. Fast DDS types stay inside.
 add_library(lsnav_transport STATIC
+  transport/actor_report_channel.cc
   transport/dds_drops.cc
   transport/dds_participant.cc
   transport/episode_stats_channel.cc
@@ -47,7 +48,7 @@ add_library(lsnav_transport_testing STATIC transport/hostile_peer.cc)
 target_link_libraries(lsnav_transport_testing PUBLIC lsnav_transport PRIVATE lsnav_dds_types fastrtps fastcdr)
 
 lsnav_add_test(transport_test
-  SOURCES transport/episode_stats_channel_test.cc transport/sequence_channel_test.cc
+  SOURCES transport/actor_report_channel_test.cc transport/episode_stats_channel_test.cc transport/sequence_channel_test.cc
           transport/weights_channel_test.cc
   LIBS lsnav_transport lsnav_transport_testing LABELS sanitize FASTDDS)
 

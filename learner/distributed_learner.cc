@@ -11,6 +11,7 @@
 #include "common/cli/json_output.h"
 #include "common/math/wall_clock.h"
 #include "common/nn/network_layout.h"
+#include "common/transport/actor_report_channel.h"
 #include "common/transport/dds_drops.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
@@ -51,6 +52,7 @@ struct DistributedLearner::Impl {
   std::unique_ptr<common::WeightsPublisher> weights;
   std::unique_ptr<common::SequenceSubscriber> sequences;
   std::unique_ptr<common::EpisodeStatsSubscriber> stats;
+  std::unique_ptr<common::ActorReportSubscriber> reports;
   std::unique_ptr<TrainingRun> run;
   std::thread ingest;
   std::atomic<bool> ingest_finishing{false};  // take what the reader holds, then end
@@ -87,6 +89,19 @@ struct DistributedLearner::Impl {
     }
   }
 
+  // What the actors say they sent, by actor id and by "id/session": only sessions whose
+  // sequences this learner took from the same participant count, so that nobody can
+  // report for an actor it is not.
+  void ReportedSent(google::protobuf::Map<std::string, int64_t>* by_id,
+                    google::protobuf::Map<std::string, int64_t>* by_session) const {
+    for (const auto& [key, report] : reports->Latest()) {
+      if (!sequences->Vouches(report.actor_id, report.session, report.participant)) continue;
+      (*by_id)[std::to_string(report.actor_id)] += report.sequences_sent;
+      if (by_session == nullptr) continue;
+      (*by_session)[std::to_string(key.first) + "/" + std::to_string(key.second)] = report.sequences_sent;
+    }
+  }
+
   int64_t Received() const {
     int64_t total = 0;
     for (const auto& [actor, count] : sequences->received()) total += count;
@@ -103,6 +118,8 @@ struct DistributedLearner::Impl {
     CopyCounts(sequences->rejections().counts(), status.mutable_sequences_rejected());
     CopyCounts(StatsRejections(), status.mutable_episode_stats_rejected());
     CopyCounts(common::DdsDrops::Counts(), status.mutable_dds_dropped());
+    ReportedSent(status.mutable_sequences_sent(), nullptr);
+    CopyCounts(reports->rejections().counts(), status.mutable_actor_reports_rejected());
     status.set_wall_seconds(run->seconds());
     status.set_success_rate_last_100(run->success_rate());
     status.set_weights_published_at(weights_published_at);
@@ -148,6 +165,8 @@ std::unique_ptr<DistributedLearner> DistributedLearner::Create(const proto::Expe
       },
       error);
   if (impl->stats == nullptr) return nullptr;
+  impl->reports = common::ActorReportSubscriber::Create(impl->participant.get(), error);
+  if (impl->reports == nullptr) return nullptr;
   if (resume) spdlog::info("resumed {} at update {}", out_dir, impl->run->updates());
   return std::unique_ptr<DistributedLearner>(new DistributedLearner(std::move(impl)));
 }
@@ -205,6 +224,8 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   CopyCounts(l.sequences->rejections().counts(), summary->mutable_sequences_rejected());
   CopyCounts(l.StatsRejections(), summary->mutable_episode_stats_rejected());
   CopyCounts(common::DdsDrops::Counts(), summary->mutable_dds_dropped());
+  l.ReportedSent(summary->mutable_sequences_sent(), summary->mutable_sequences_sent_by_session());
+  CopyCounts(l.reports->rejections().counts(), summary->mutable_actor_reports_rejected());
   return l.run->WriteSummary(*summary, error);
 }
 

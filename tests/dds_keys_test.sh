@@ -30,6 +30,12 @@ awk '/<grant name="actor">/,/<\/grant>/' "$k/permissions.xml" | awk '/<publish>/
   grep -q lsnav_weights && fail "actors may publish weights"
 awk '/<grant name="learner">/,/<\/grant>/' "$k/permissions.xml" | awk '/<publish>/,/<\/publish>/' |
   grep -q lsnav_weights || fail "the learner may not publish weights"
+# Every lsnav topic has a governance rule (a topic without one fails every endpoint on it).
+topics=$(grep -ho '"lsnav_[a-z_]*"' common/transport/*_channel.cc | tr -d '"' | sort -u)
+[ "$(wc -w <<<"$topics")" -ge 5 ] || fail "found only these topics in common/transport: $topics"
+for topic in $topics; do
+  grep -q "<topic_expression>$topic</topic_expression>" "$k/governance.xml" || fail "no governance rule for $topic"
+done
 deploy/security/make-keys.sh --out "$k" 2>/dev/null && fail "an existing CA was overwritten without --force"
 deploy/security/make-keys.sh --out "$k" --domain 999 2>/dev/null && fail "domain 999 was accepted"
 echo "dds keys: PASS"

@@ -52,6 +52,9 @@ TEST_F(Distributed, TrainRunsALearnerAndTwoActorsAndEverySequenceSentIsReceived)
     const std::string session = id + "/" + std::to_string(actor.session());
     ASSERT_TRUE(summary.sequences_received_by_session().count(session)) << session;
     EXPECT_EQ(summary.sequences_received_by_session().at(session), actor.sequences_sent()) << session;
+    // The actor's own last report reached the learner before it exited.
+    ASSERT_TRUE(summary.sequences_sent_by_session().count(session)) << session;
+    EXPECT_EQ(summary.sequences_sent_by_session().at(session), actor.sequences_sent()) << session;
   }
   EXPECT_EQ(summary.sequences_received_by_session_size(), 2);
   EXPECT_EQ(summary.sequences_rejected_size(), 0);

@@ -8,8 +8,8 @@
 #   2. once it runs, host 1's sequences arrive and it acts with the learner's weights;
 #   3. host 2, joining late, gets the current weights within 2 s of starting;
 #   4. host 1, killed (SIGKILL) and restarted, rejoins;
-#   5. after a clean stop, every live actor's sent == the learner's received, per
-#      actor id, and the ids are distinct;
+#   5. after a clean stop, every live actor's sent == the learner's received == what the
+#      learner's summary says the actor reported, per actor id, and the ids are distinct;
 #   6. the secure mode (LSNAV_SECURITY=on, keys from deploy/security/make-keys.sh): with
 #      no discovery server, host 1's actor reaches the learner as its initial peer, and
 #      sent == received again.
@@ -159,9 +159,12 @@ for a in actor1 actor2; do
   aid=$(field "$dir/$a.json" actor_id)
   sent=$(field "$dir/$a.json" sequences_sent)
   got=$(map_entry "$dir/run/summary.json" sequences_received "$aid")
+  reported=$(map_entry "$dir/run/summary.json" sequences_sent "$aid")
   [ -n "$sent" ] && [ "$sent" = "$got" ] || fail "$a (actor $aid) sent $sent sequences, the learner received ${got:-none}"
+  # What the learner says the actor reported: no launcher reads the actors' files.
+  [ "$reported" = "$sent" ] || fail "$a (actor $aid) sent $sent, the learner's summary says it reported ${reported:-nothing}"
   ids+=("$aid")
-  echo "multihost: $a (actor $aid) sent $sent, learner received $got"
+  echo "multihost: $a (actor $aid) sent $sent, reported $reported to the learner, learner received $got"
 done
 [ "${ids[0]}" != "${ids[1]}" ] && [ "${ids[0]}" != "$old_id" ] && [ "${ids[1]}" != "$old_id" ] ||
   fail "actor ids are not distinct: ${ids[*]} $old_id"
@@ -180,6 +183,8 @@ stop learner INT
 aid=$(field "$dir/actor1.json" actor_id)
 sent=$(field "$dir/actor1.json" sequences_sent)
 got=$(map_entry "$dir/secure/summary.json" sequences_received "$aid")
-[ -n "$sent" ] && [ "$sent" = "$got" ] || fail "secured actor $aid sent $sent sequences, the learner received ${got:-none}"
+reported=$(map_entry "$dir/secure/summary.json" sequences_sent "$aid")
+[ -n "$sent" ] && [ "$sent" = "$got" ] && [ "$sent" = "$reported" ] ||
+  fail "secured actor $aid sent $sent sequences, reported ${reported:-nothing}, the learner received ${got:-none}"
 echo "multihost: secure mode without a discovery server: actor $aid sent $sent, learner received $got"
 echo "multihost: PASS"

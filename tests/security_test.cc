@@ -111,6 +111,8 @@ TEST_F(DdsSecurity, StrangersCannotInjectOrReadAndActorsCannotPublishWeights) {
     const proto::ActorStatus actor = ActorStatus(id);
     EXPECT_GT(actor.sequences_sent(), 100) << "actor " << id;
     EXPECT_EQ(summary.sequences_received().at(std::to_string(id)), actor.sequences_sent()) << "actor " << id;
+    // ... and the learner heard the same from the actor itself, on lsnav_actor_reports.
+    EXPECT_EQ(summary.sequences_sent().at(std::to_string(id)), actor.sequences_sent()) << "actor " << id;
   }
   EXPECT_EQ(summary.sequences_received().count(std::to_string(kStrangerId)), 0u);
   EXPECT_EQ(summary.sequences_rejected_size(), 0);

@@ -4,6 +4,7 @@
 
 #include "common/cli/json_output.h"
 #include "common/nn/network_layout.h"
+#include "common/transport/actor_report_channel.h"
 #include "common/transport/dds_drops.h"
 #include "common/transport/episode_stats_channel.h"
 #include "common/transport/sequence_channel.h"
@@ -20,6 +21,7 @@ struct DistributedActor::Impl : public WeightsSource, public ExperienceSink {
   std::unique_ptr<common::WeightsSubscriber> weights;
   std::unique_ptr<common::SequencePublisher> sequences;
   std::unique_ptr<common::EpisodeStatsPublisher> stats;
+  std::unique_ptr<common::ActorReportPublisher> reports;
   std::unique_ptr<ActorLoop> loop;
 
   bool TakeNewer(common::PolicyWeights* w) override { return weights->TakeNewer(w); }
@@ -48,10 +50,14 @@ struct DistributedActor::Impl : public WeightsSource, public ExperienceSink {
     return status;
   }
 
-  void WriteStatus() const {
+  // The status file (if asked for) and the learner both hear what was sent; `stopped`
+  // marks the last report, made after the final flush.
+  void Report(bool stopped) const {
+    const proto::ActorStatus status = Status();
+    reports->Publish(status.sequences_sent(), status.weights_version(), stopped);
     if (status_path.empty()) return;
     std::string error;
-    if (!common::WriteJsonFile(status_path, Status(), &error)) spdlog::warn("{}", error);
+    if (!common::WriteJsonFile(status_path, status, &error)) spdlog::warn("{}", error);
   }
 };
 
@@ -76,17 +82,22 @@ std::unique_ptr<DistributedActor> DistributedActor::Create(const proto::Experime
   if (impl->sequences == nullptr) return nullptr;
   impl->stats = common::EpisodeStatsPublisher::Create(impl->participant.get(), identity.actor_id, error);
   if (impl->stats == nullptr) return nullptr;
+  impl->reports = common::ActorReportPublisher::Create(impl->participant.get(), identity.actor_id, error);
+  if (impl->reports == nullptr) return nullptr;
   // The map after the transport: discovery and the late-joiner weights arrive while it
   // loads (~0.2 s of a restarted actor's start).
   const auto map = env::NavMap::Load(config.simulator().map(), config, error);
   if (map == nullptr) return nullptr;
   Impl* self = impl.get();
-  impl->loop = std::make_unique<ActorLoop>(config, map, identity, self, self, [self] { self->WriteStatus(); });
+  impl->loop = std::make_unique<ActorLoop>(config, map, identity, self, self, [self] { self->Report(false); });
   return std::unique_ptr<DistributedActor>(new DistributedActor(std::move(impl)));
 }
 
 bool DistributedActor::Run(const std::atomic<bool>& stop, std::string* error) {
-  if (impl_->loop->Run(stop, error)) return true;
+  if (impl_->loop->Run(stop, error)) {
+    impl_->Report(true);
+    return true;
+  }
   const auto& config = impl_->config;
   *error = "lsnav-" + *error + " on domain " + std::to_string(config.transport().domain_id()) + ", experiment '" +
            config.experiment_id() + "'; is lsnav-learner running with the same config?";

@@ -6,8 +6,9 @@
 #   actor.pem, actor.key       the identity every actor shares
 #   governance.xml/.p7s        the domain's rules: nobody unauthenticated, every lsnav topic
 #                              access-controlled and encrypted
-#   permissions.xml/.p7s       who may do what: actors publish sequences and episode stats
-#                              and read weights and ingest progress; the learner the reverse
+#   permissions.xml/.p7s       who may do what: actors publish sequences, episode stats and
+#                              actor reports and read weights and ingest progress; the
+#                              learner the reverse
 # The .p7s files are the XML signed by the CA (S/MIME, as the plugins read them).
 #
 #   deploy/security/make-keys.sh [--out DIR] [--domain N] [--days N] [--force]
@@ -88,7 +89,9 @@ OPEN
       <rtps_protection_kind>NONE</rtps_protection_kind>
       <topic_access_rules>
 HEAD
-  for topic in lsnav_sequences lsnav_episode_stats lsnav_weights lsnav_ingest_progress; do topic_rule "$topic"; done
+  for topic in lsnav_sequences lsnav_episode_stats lsnav_actor_reports lsnav_weights lsnav_ingest_progress; do
+    topic_rule "$topic"
+  done
   cat <<TAIL
       </topic_access_rules>
     </domain_rule>
@@ -125,8 +128,10 @@ GRANT
 {
   dds_open permissions
   echo "  <permissions>"
-  grant learner "$(subject learner)" "lsnav_weights lsnav_ingest_progress" "lsnav_sequences lsnav_episode_stats"
-  grant actor "$(subject actor)" "lsnav_sequences lsnav_episode_stats" "lsnav_weights lsnav_ingest_progress"
+  grant learner "$(subject learner)" "lsnav_weights lsnav_ingest_progress" \
+    "lsnav_sequences lsnav_episode_stats lsnav_actor_reports"
+  grant actor "$(subject actor)" "lsnav_sequences lsnav_episode_stats lsnav_actor_reports" \
+    "lsnav_weights lsnav_ingest_progress"
   cat <<TAIL
   </permissions>
 </dds>
