@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "common/config/message_sanity.h"
+#include "common/config/security_keys.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/sample_limits.h"
 
@@ -317,15 +318,9 @@ void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
     r.Fail("initial_peers", "needs UDP (transport.kind SHM_ONLY has none)");
   }
   if (o.has_security()) {
-    const proto::SecurityOptions& s = o.security();
-    const std::pair<const char*, const std::string*> files[] = {{"identity_ca", &s.identity_ca()},
-                                                                {"certificate", &s.certificate()},
-                                                                {"private_key", &s.private_key()},
-                                                                {"governance", &s.governance()},
-                                                                {"permissions", &s.permissions()}};
     // Half a security set-up would fail later with only Fast DDS's generic error.
-    for (const auto& [field, path] : files) {
-      if (path->empty()) r.Sub("security").Fail(field, "must name a file when transport.security is set");
+    for (const auto& [field, path] : SecurityFiles(o.security())) {
+      if (path.empty()) r.Sub("security").Fail(field, "must name a file when transport.security is set");
     }
   }
 }

@@ -12,16 +12,19 @@ proto::SecurityOptions SecurityKeys(const std::string& dir, const std::string& r
   return s;
 }
 
+std::vector<std::pair<std::string, std::string>> SecurityFiles(const proto::SecurityOptions& s) {
+  return {{"identity_ca", s.identity_ca()},
+          {"certificate", s.certificate()},
+          {"private_key", s.private_key()},
+          {"governance", s.governance()},
+          {"permissions", s.permissions()}};
+}
+
 std::vector<std::string> SecurityOverrides(const proto::SecurityOptions& s) {
   std::vector<std::string> flags;
-  const std::pair<const char*, const std::string*> fields[] = {{"identity_ca", &s.identity_ca()},
-                                                               {"certificate", &s.certificate()},
-                                                               {"private_key", &s.private_key()},
-                                                               {"governance", &s.governance()},
-                                                               {"permissions", &s.permissions()}};
-  for (const auto& [field, path] : fields) {
+  for (const auto& [field, path] : SecurityFiles(s)) {
     flags.push_back("--set");
-    flags.push_back(std::string("transport.security.") + field + "=" + *path);
+    flags.push_back("transport.security." + field + "=" + path);
   }
   return flags;
 }

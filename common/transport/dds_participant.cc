@@ -3,9 +3,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
-#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include <spdlog/spdlog.h>
 
@@ -13,12 +13,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <random>
 #include <set>
 #include <utility>
 #include <vector>
 
+#include "common/config/security_keys.h"
 #include "common/transport/dds_drops.h"
 #include "common/transport/dds_entities.h"
 
@@ -116,23 +118,19 @@ bool SecurityFileUri(const std::string& field, const std::string& path, std::str
 bool EnableSecurity(const proto::SecurityOptions& options, eprosima::fastdds::dds::DomainParticipantQos* qos,
                     std::string* error) {
   const std::string auth = "dds.sec.auth.builtin.PKI-DH.", access = "dds.sec.access.builtin.Access-Permissions.";
-  const std::pair<std::string, std::string> files[] = {
-      {"identity_ca", options.identity_ca()},   {"certificate", options.certificate()},
-      {"private_key", options.private_key()},   {"governance", options.governance()},
-      {"permissions", options.permissions()}};
-  std::string uri[5];
-  for (int i = 0; i < 5; ++i) {
-    if (!SecurityFileUri(files[i].first, files[i].second, &uri[i], error)) return false;
+  std::map<std::string, std::string> uri;  // by SecurityOptions field
+  for (const auto& [field, path] : SecurityFiles(options)) {
+    if (!SecurityFileUri(field, path, &uri[field], error)) return false;
   }
   auto& properties = qos->properties().properties();
   properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
-  properties.emplace_back(auth + "identity_ca", uri[0]);
-  properties.emplace_back(auth + "identity_certificate", uri[1]);
-  properties.emplace_back(auth + "private_key", uri[2]);
+  properties.emplace_back(auth + "identity_ca", uri["identity_ca"]);
+  properties.emplace_back(auth + "identity_certificate", uri["certificate"]);
+  properties.emplace_back(auth + "private_key", uri["private_key"]);
   properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  properties.emplace_back(access + "permissions_ca", uri[0]);
-  properties.emplace_back(access + "governance", uri[3]);
-  properties.emplace_back(access + "permissions", uri[4]);
+  properties.emplace_back(access + "permissions_ca", uri["identity_ca"]);
+  properties.emplace_back(access + "governance", uri["governance"]);
+  properties.emplace_back(access + "permissions", uri["permissions"]);
   properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   return true;
 }

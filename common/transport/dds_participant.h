@@ -12,7 +12,9 @@ namespace lsnav::common {
 // subscriber in the experiment's partition, so two runs on one LAN never mix. It starts
 // from the factory's default participant QoS, so FASTRTPS_DEFAULT_PROFILES_FILE still
 // applies, then sets the transports the options ask for (SHM segment and socket buffers
-// sized for multi-megabyte weight samples). Fast DDS types stay behind this header.
+// sized for multi-megabyte weight samples), the discovery (multicast, a discovery server
+// or initial peers) and, with options.security, DDS Security. Fast DDS types stay behind
+// this header.
 class DdsParticipant {
  public:
   struct Entities;  // Fast DDS objects, for the channels in this folder
