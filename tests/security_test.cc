@@ -90,6 +90,12 @@ TEST_F(DdsSecurity, StrangersCannotInjectOrReadAndActorsCannotPublishWeights) {
   for (const common::HostilePeer::ActorSession& heard : stranger->ActorSessions()) {
     EXPECT_EQ(heard.session, 99u) << "a peer without credentials read actor " << heard.actor_id << "'s sequences";
   }
+  // What it sent the actors never reached them: they would have refused its weights (the
+  // wrong size) and its ingest progress (a learner session they do not follow).
+  for (int id : {0, 1}) {
+    EXPECT_EQ(ActorStatus(id).weights_rejected_size(), 0) << "actor " << id << " was sent the stranger's weights";
+    EXPECT_EQ(ActorStatus(id).progress_rejected_size(), 0) << "actor " << id << " was sent the stranger's progress";
+  }
   EXPECT_FALSE(rogue_actor->WeightsHeardBySession().empty())
       << "the credentialed peer never authenticated, so its refusals prove nothing";
   EXPECT_EQ(LearnerStatus().sequences_received().count(std::to_string(kStrangerId)), 0u);
