@@ -39,7 +39,13 @@ ActorReportPublisher::~ActorReportPublisher() = default;  // the participant del
 
 std::unique_ptr<ActorReportPublisher> ActorReportPublisher::Create(DdsParticipant* participant, uint32_t actor_id,
                                                                    std::string* error) {
-  dds::DataWriter* writer = CreateWriter<ReportType>(participant->entities(), kTopic, Newest<dds::DataWriterQos>);
+  dds::DataWriter* writer = CreateWriter<ReportType>(participant->entities(), kTopic, [](dds::DataWriterQos* q) {
+    Newest(q);
+    // The last report is waited for: heartbeats every 100 ms (Fast DDS's default is 3 s)
+    // make the learner acknowledge it promptly even when a piggybacked one is missed. A
+    // CI run under load once waited over 1 s with the default.
+    q->reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100 * 1000 * 1000);
+  });
   if (writer == nullptr) {
     *error = "transport: cannot create the actor-report writer";
     return nullptr;

@@ -19,8 +19,10 @@ class ActorReportPublisher {
   static std::unique_ptr<ActorReportPublisher> Create(DdsParticipant* participant, uint32_t actor_id,
                                                       std::string* error);
   ~ActorReportPublisher();
-  // `stopped`: the last report; returns once the learner has it, or after `timeout_ms`.
-  bool Publish(int64_t sequences_sent, uint64_t weights_version, bool stopped, int timeout_ms = 1000);
+  // `stopped`: the last report; returns once the learner has acknowledged it, or false
+  // after `timeout_ms` (it may still arrive: Fast DDS 2.9.1 under load has been seen not to
+  // acknowledge one that did).
+  bool Publish(int64_t sequences_sent, uint64_t weights_version, bool stopped, int timeout_ms = 3000);
 
  private:
   struct Impl;
