@@ -4,15 +4,20 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace lsnav::cli::launch {
 namespace {
 
+// Removed first: the child appends to its log, and a test process of an earlier run with
+// the same pid left its file (seen: "to-stderr" twice).
 std::string TempLog() {
-  return ::testing::TempDir() + "/child_" + std::to_string(::getpid()) + "_" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".log";
+  const std::string path = ::testing::TempDir() + "/child_" + std::to_string(::getpid()) + "_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".log";
+  std::filesystem::remove(path);
+  return path;
 }
 
 TEST(ChildProcess, ReportsItsExitCodeAndKeepsItsStderrInTheLog) {
