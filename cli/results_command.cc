@@ -30,7 +30,9 @@ std::string BadEvaluation(const proto::ExperimentResult& result) {
         {"rates.success", s.rates().success()}, {"rates.collision", s.rates().collision()},
         {"rates.lost", s.rates().lost()}, {"rates.false_arrival", s.rates().false_arrival()},
         {"rates.timeout", s.rates().timeout()}, {"localisation_failure_rate", s.localisation_failure_rate()},
-        {"unsafe_entry_rate", s.unsafe_entry_rate()}, {"spl", s.spl()}};
+        {"unsafe_entry_rate", s.unsafe_entry_rate()}, {"spl", s.spl()},
+        {"safe_path_within_reach_rate", s.safe_path_within_reach_rate()},
+        {"success_within_reach", s.success_within_reach()}, {"success_beyond_reach", s.success_beyond_reach()}};
     for (const auto& [name, rate] : rates) {
       if (!(rate >= 0 && rate <= 1)) return at + name + ": " + std::to_string(rate) + " (a rate in [0, 1])";
     }

@@ -23,6 +23,8 @@ void PrintRolloutSummary(const std::string& heading, const proto::RolloutSummary
   PrintRate("timeout", s.rates().timeout(), s.ci95().timeout());
   PrintRate("unsafe entry", s.unsafe_entry_rate(), s.ci95().unsafe_entry());
   std::printf("  SPL %.3f, mean steps %.1f, mean path %.2f m\n", s.spl(), s.mean_steps(), s.mean_path_length_m());
+  std::printf("  safe path within reach in %.1f%% of episodes: success %.1f%% there, %.1f%% elsewhere\n",
+              100 * s.safe_path_within_reach_rate(), 100 * s.success_within_reach(), 100 * s.success_beyond_reach());
   for (const proto::ScenarioSummary& row : s.scenarios()) {
     const proto::RolloutSummary& r = row.summary();
     std::printf("  %-24s %3d episodes: success %5.1f%%  lost+false arrival %5.1f%%  collision %5.1f%%  unsafe %5.1f%%\n",

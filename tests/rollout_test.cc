@@ -38,6 +38,22 @@ TEST(Rollout, GoalSeekerSucceedsInCorridorsWithTheTruePose) {
   EXPECT_GT(s.spl(), 0.7);
 }
 
+// The corridor scenarios' detours are ~19.8 m: within the shipped 30 m an episode can
+// drive, beyond the 16 m of 400 decisions. The true-pose goal-seeker wins through the
+// corridor, so with 400 decisions its wins are all beyond the safe path's reach.
+TEST(Rollout, SafePathReachFollowsTheDriveBudget) {
+  const std::string args =
+      "--map corridor --scenario all --episodes 8 --policy goal_seeker --pose ground_truth "
+      "--set env.lost_termination=false";
+  const auto shipped = Rollout(args);
+  EXPECT_EQ(shipped.safe_path_within_reach_rate(), 1.0);
+  EXPECT_EQ(shipped.success_within_reach(), shipped.rates().success());
+  const auto short_budget = Rollout(args + " --set env.max_steps=400");
+  EXPECT_EQ(short_budget.safe_path_within_reach_rate(), 0.0);
+  EXPECT_GE(short_budget.success_beyond_reach(), 0.8);
+  EXPECT_EQ(short_budget.success_beyond_reach(), short_budget.rates().success());
+}
+
 TEST(Rollout, JsonHasTheDocumentedShape) {
   const auto run = Execute(std::string(LSNAV_BIN) + " rollout --json --map open_room --episodes 2 --policy random");
   ASSERT_EQ(run.exit_code, 0) << run.out;

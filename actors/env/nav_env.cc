@@ -66,6 +66,11 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   record_.set_map(map_->map().name());
   record_.set_scenario(scenario_name);
   record_.set_shortest_path_m(map_->ShortestPath(start.position(), goal));
+  record_.set_safe_path_m(map_->SafeShortestPath(start.position(), goal));
+  const auto& env = config_.env();
+  const double reach_m = env.max_steps() * env.action_repeat() * config_.simulator().scan_period_s() *
+                         env.actions().linear_velocity();
+  record_.set_safe_path_within_reach(record_.safe_path_m() <= reach_m);
   record_.set_max_log10_det(estimate.covariance.log10_det);
   record_.set_max_health_signal(estimate.health_score);
   trajectory_.Clear();

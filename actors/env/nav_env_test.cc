@@ -122,6 +122,28 @@ TEST(NavEnv, GeodesicShapingPaysTheTrueShortestPathsProgressNotTheStraightLines)
   EXPECT_LT(total, 0.5 * 1.2 * config.env().reward().distance_rate());
 }
 
+TEST(NavEnv, RecordsTheShortestPathThatKeepsOutOfUnsafeRegions) {
+  const auto config = Config();
+  auto corridor = Map("corridor", config);
+  const proto::Scenario* east = corridor->FindScenario("east");
+  ASSERT_NE(east, nullptr);
+  NavEnv env(config, corridor, 1);
+  env.ResetTo({east->start().x(), east->start().y(), east->start().theta()}, {east->goal().x(), east->goal().y()},
+              "east");
+  DriveStraight(&env);
+  const proto::EpisodeRecord& record = env.record();
+  // Straight down the 10 m corridor, or round by the long feature-rich way (~19.8 m).
+  EXPECT_LT(record.shortest_path_m(), 13);
+  EXPECT_GT(record.safe_path_m(), 18);
+  EXPECT_LT(record.safe_path_m(), 22);
+  EXPECT_TRUE(record.safe_path_within_reach());  // 750 decisions drive 30 m
+
+  NavEnv open(config, Box(config), 1);  // no UNSAFE region: the two paths are one
+  open.ResetTo({1.0, 1.0, 0.0}, {5.0, 3.0}, "");
+  DriveStraight(&open);
+  EXPECT_EQ(open.record().safe_path_m(), open.record().shortest_path_m());
+}
+
 TEST(Judge, ChecksEquationEightInOrder) {
   StepEvents all;
   all.lost = all.collided = all.arrived = all.really_there = all.out_of_steps = true;

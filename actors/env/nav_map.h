@@ -12,7 +12,7 @@
 namespace lsnav::actors::env {
 
 // A loaded map with what every environment on it shares: geometry, the start/goal
-// sampler and the grid that gives shortest paths for SPL. Immutable, so one instance
+// sampler and the grids that give shortest paths, for SPL and around UNSAFE regions. Immutable, so one instance
 // serves any number of environments and threads.
 class NavMap {
  public:
@@ -26,6 +26,9 @@ class NavMap {
   // Shortest path for a robot-sized disc: 8-connected on a 0.1 m grid, so within ~8% of
   // the any-angle length.
   double ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+  // The same, for a path that never enters an UNSAFE region (+infinity if there is none):
+  // what an agent that keeps its localisation must at least drive.
+  double SafeShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
   // Shortest-path distance to `goal` from anywhere, on the same grid (for shaping).
   sim::GeodesicField GeodesicTo(const Eigen::Vector2d& goal) const { return {path_grid_, goal}; }
   // A scenario by name, or nullptr.
@@ -37,6 +40,7 @@ class NavMap {
   sim::MapGeometry geometry_;
   sim::PoseSampler sampler_;
   sim::ClearanceGrid path_grid_;
+  sim::ClearanceGrid safe_path_grid_;
 };
 
 }  // namespace lsnav::actors::env

@@ -21,9 +21,13 @@ proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episode
   if (episodes.empty()) return s;
   int counts[6] = {0, 0, 0, 0, 0, 0};
   int unsafe = 0;
+  int within_reach = 0, won_within_reach = 0, won_beyond_reach = 0;
   double spl = 0, steps = 0, path = 0;
   for (const proto::EpisodeRecord& e : episodes) {
     ++counts[e.outcome()];
+    const bool won = e.outcome() == proto::SUCCESS;
+    within_reach += e.safe_path_within_reach() ? 1 : 0;
+    (e.safe_path_within_reach() ? won_within_reach : won_beyond_reach) += won ? 1 : 0;
     spl += e.spl();
     steps += e.steps();
     path += e.path_length_m();
@@ -42,6 +46,9 @@ proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episode
   s.set_mean_steps(steps / n);
   s.set_mean_path_length_m(path / n);
   s.set_unsafe_entry_rate(unsafe / static_cast<double>(n));
+  s.set_safe_path_within_reach_rate(within_reach / static_cast<double>(n));
+  s.set_success_within_reach(within_reach > 0 ? won_within_reach / static_cast<double>(within_reach) : 0.0);
+  s.set_success_beyond_reach(within_reach < n ? won_beyond_reach / static_cast<double>(n - within_reach) : 0.0);
   proto::OutcomeIntervals* ci = s.mutable_ci95();
   SetInterval(counts[proto::SUCCESS], n, ci->mutable_success());
   SetInterval(counts[proto::COLLISION], n, ci->mutable_collision());

@@ -11,12 +11,17 @@ namespace lsnav::actors::sim {
 
 // The map's free space for a disc of radius `clearance`: a grid whose cells are free
 // when their centre is in bounds, outside every solid box and farther than `clearance`
-// from every wall. Cells are grouped into 8-connected components, so callers can tell
-// whether one point is reachable from another. Immutable after construction.
+// from every wall (and, if asked, outside every UNSAFE region). Cells are grouped into
+// 8-connected components, so callers can tell whether one point is reachable from
+// another. Immutable after construction.
 class ClearanceGrid {
  public:
+  // Whether the map's UNSAFE regions count as free space.
+  enum class UnsafeRegions { kPassable, kBlocked };
+
   /// metres
-  ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size);
+  ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size,
+                UnsafeRegions unsafe = UnsafeRegions::kPassable);
 
   bool Free(const Eigen::Vector2d& p) const;
   // Component id of the cell holding `p`, or -1 if it is not free.

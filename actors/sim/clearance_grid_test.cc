@@ -37,5 +37,28 @@ TEST(ClearanceGrid, ShortestPathGoesAroundAWall) {
   EXPECT_TRUE(std::isinf(grid.ShortestPath({1, 1}, {-0.5, -0.5})));
 }
 
+TEST(ClearanceGrid, BlockedUnsafeRegionsForceTheLongWayRound) {
+  proto::Map map = BoxRoom(6, 4);
+  // A wall across the room as above, and its only gap (x 2.5-3.5, y 3-4) marked UNSAFE.
+  auto* wall = map.add_walls()->mutable_segment();
+  wall->mutable_a()->set_x(3);
+  wall->mutable_b()->set_x(3);
+  wall->mutable_b()->set_y(3);
+  auto* region = map.add_regions();
+  region->set_kind(proto::UNSAFE);
+  region->mutable_rectangle()->mutable_min()->set_x(2.5);
+  region->mutable_rectangle()->mutable_min()->set_y(2.5);
+  region->mutable_rectangle()->mutable_max()->set_x(3.5);
+  region->mutable_rectangle()->mutable_max()->set_y(4);
+  const MapGeometry geometry(map);
+  const ClearanceGrid passable(geometry, 0.2, 0.05);
+  const ClearanceGrid blocked(geometry, 0.2, 0.05, ClearanceGrid::UnsafeRegions::kBlocked);
+  EXPECT_TRUE(std::isfinite(passable.ShortestPath({1, 1}, {5, 1})));
+  EXPECT_TRUE(std::isinf(blocked.ShortestPath({1, 1}, {5, 1})));  // the gap was the only way
+  EXPECT_FALSE(blocked.Free({3, 3.5}));
+  EXPECT_TRUE(blocked.Free({1, 3.5}));
+  EXPECT_NEAR(blocked.ShortestPath({1, 3.6}, {2, 3.6}), passable.ShortestPath({1, 3.6}, {2, 3.6}), 1e-9);
+}
+
 }  // namespace
 }  // namespace lsnav::actors::sim
