@@ -136,7 +136,7 @@ TEST(NavEnv, RecordsTheShortestPathThatKeepsOutOfUnsafeRegions) {
   EXPECT_LT(record.shortest_path_m(), 13);
   EXPECT_GT(record.safe_path_m(), 18);
   EXPECT_LT(record.safe_path_m(), 22);
-  EXPECT_TRUE(record.safe_path_within_reach());  // 750 decisions drive 30 m
+  EXPECT_TRUE(record.safe_path_within_reach());  // 1500 decisions drive 60 m
 
   NavEnv open(config, Box(config), 1);  // no UNSAFE region: the two paths are one
   open.ResetTo({1.0, 1.0, 0.0}, {5.0, 3.0}, "");
