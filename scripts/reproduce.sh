@@ -83,9 +83,11 @@ done
 
 "$lsnav" results "$out"/runs/*.json --markdown "$out/tables.md"
 for experiment in "${experiments[@]}"; do
+  # Every seed trained so far, not only this invocation's --seeds: a resumed experiment
+  # keeps all its curves.
   runs=()
-  for seed in ${seeds[$experiment]}; do
-    [ -f "$train_dir/${experiment}_s$seed/episodes.jsonl" ] && runs+=("$train_dir/${experiment}_s$seed")
+  for run in "$train_dir/${experiment}"_s*/; do
+    [ -f "$run/episodes.jsonl" ] && runs+=("${run%/}")
   done
   [ ${#runs[@]} -gt 0 ] || { echo "reproduce.sh: no training logs of $experiment under $train_dir for its curves"; continue; }
   "$lsnav" curves "${runs[@]}" --out "$out/curves_$experiment.svg" --title "lsnav $experiment: training on train, per seed"
