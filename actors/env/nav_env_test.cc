@@ -97,13 +97,8 @@ TEST(NavEnv, ShapingRewardIsDistanceRateTimesProgress) {
 
 TEST(NavEnv, GeodesicShapingPaysTheTrueShortestPathsProgressNotTheStraightLines) {
   const auto config = Config({"env.reward.shaping=TRUE_GEODESIC"});
-  proto::Map map = sim::BoxRoom(6, 4);
   // A wall across the room at x = 3 from y = 0 to y = 3: the goal lies behind it.
-  auto* wall = map.add_walls()->mutable_segment();
-  wall->mutable_a()->set_x(3);
-  wall->mutable_b()->set_x(3);
-  wall->mutable_b()->set_y(3);
-  auto nav_map = std::make_shared<const NavMap>(map, config);
+  auto nav_map = std::make_shared<const NavMap>(sim::WalledRoom(), config);
   NavEnv env(config, nav_map, 1);
   env.ResetTo({1.0, 1.0, 0.0}, {5.0, 1.0}, "");
   const sim::GeodesicField field = nav_map->GeodesicTo({5.0, 1.0});
@@ -268,18 +263,13 @@ TEST(NavEnv, SameSeedSameEpisode) {
 TEST(NavEnv, SplUsesTheShortestFeasiblePath) {
   // A wall across the room from y = 0 to 3 at x = 3: the path from (1, 1) to (5, 1)
   // goes over its top end, with the robot's radius as clearance.
-  proto::Map map = sim::BoxRoom(6, 4);
-  auto* wall = map.add_walls()->mutable_segment();
-  wall->mutable_a()->set_x(3);
-  wall->mutable_b()->set_x(3);
-  wall->mutable_b()->set_y(3);
   const auto config = Config({"localisation.pose_source=GROUND_TRUTH"});
-  const NavMap nav_map(map, config);
+  const NavMap nav_map(sim::WalledRoom(), config);
   const double around = 2 * std::hypot(2.0, 2.105);
   EXPECT_GT(nav_map.ShortestPath({1, 1}, {5, 1}), around - 0.05);
   EXPECT_LT(nav_map.ShortestPath({1, 1}, {5, 1}), around * 1.08);
   // A straight successful episode: SPL = shortest / max(path, shortest).
-  NavEnv env(config, std::make_shared<const NavMap>(map, config), 1);
+  NavEnv env(config, std::make_shared<const NavMap>(sim::WalledRoom(), config), 1);
   env.ResetTo({1.0, 3.5, 0.0}, {5.0, 3.5}, "");
   ASSERT_EQ(DriveStraight(&env).outcome, proto::SUCCESS);
   const auto& r = env.record();

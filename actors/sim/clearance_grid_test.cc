@@ -7,16 +7,6 @@
 namespace lsnav::actors::sim {
 namespace {
 
-// A 6 x 4 m room with a wall across it from y = 0 to y = 3 at x = 3, leaving a gap at the top.
-proto::Map RoomWithAWallAcross() {
-  proto::Map map = BoxRoom(6, 4);
-  auto* wall = map.add_walls()->mutable_segment();
-  wall->mutable_a()->set_x(3);
-  wall->mutable_b()->set_x(3);
-  wall->mutable_b()->set_y(3);
-  return map;
-}
-
 TEST(ClearanceGrid, FreeSpaceKeepsClearanceFromWalls) {
   const MapGeometry geometry(BoxRoom(4, 4));
   const ClearanceGrid grid(geometry, 0.3, 0.05);
@@ -28,7 +18,7 @@ TEST(ClearanceGrid, FreeSpaceKeepsClearanceFromWalls) {
 }
 
 TEST(ClearanceGrid, ShortestPathGoesAroundAWall) {
-  proto::Map map = RoomWithAWallAcross();
+  proto::Map map = WalledRoom();
   const MapGeometry geometry(map);
   const ClearanceGrid grid(geometry, 0.2, 0.05);
   // Straight across the open room: 8-connected paths are within ~8% of Euclidean.
@@ -43,7 +33,7 @@ TEST(ClearanceGrid, ShortestPathGoesAroundAWall) {
 }
 
 TEST(ClearanceGrid, BlockedUnsafeRegionsForceTheLongWayRound) {
-  proto::Map map = RoomWithAWallAcross();
+  proto::Map map = WalledRoom();
   // Its only gap (x 2.5-3.5, y 3-4) marked UNSAFE.
   auto* region = map.add_regions();
   region->set_kind(proto::UNSAFE);

@@ -9,17 +9,6 @@
 namespace lsnav::actors::sim {
 namespace {
 
-// A 6 x 4 room with a wall across it at x = 3 from y = 0 to y = 3: the way from one side
-// to the other goes over the wall's top end.
-proto::Map WalledRoom() {
-  proto::Map map = BoxRoom(6, 4);
-  auto* wall = map.add_walls()->mutable_segment();
-  wall->mutable_a()->set_x(3);
-  wall->mutable_b()->set_x(3);
-  wall->mutable_b()->set_y(3);
-  return map;
-}
-
 TEST(GeodesicField, InTheOpenItIsTheStraightLineWithinTheGridsError) {
   const MapGeometry geometry(BoxRoom(6, 4));
   const ClearanceGrid grid(geometry, 0.2, 0.1);
