@@ -12,8 +12,12 @@ constexpr double kPathCell = 0.1;  // metres
 NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
     : geometry_(map),
       sampler_(config.env().sampler(), config.robot().radius_m(), geometry_),
-      path_grid_(geometry_, config.robot().radius_m(), kPathCell),
-      safe_path_grid_(geometry_, config.robot().radius_m(), kPathCell, sim::ClearanceGrid::UnsafeRegions::kBlocked) {}
+      path_grid_(geometry_, config.robot().radius_m(), kPathCell) {
+  if (geometry_.HasRegion(proto::UNSAFE)) {
+    safe_path_grid_.emplace(geometry_, config.robot().radius_m(), kPathCell,
+                            sim::ClearanceGrid::UnsafeRegions::kBlocked);
+  }
+}
 
 std::shared_ptr<const NavMap> NavMap::Load(const std::string& name_or_path,
                                            const proto::ExperimentConfig& config, std::string* error) {
@@ -34,7 +38,7 @@ double NavMap::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& 
 }
 
 double NavMap::SafeShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
-  return safe_path_grid_.ShortestPath(from, to);
+  return safe_path_grid_ ? safe_path_grid_->ShortestPath(from, to) : ShortestPath(from, to);
 }
 
 const proto::Scenario* NavMap::FindScenario(const std::string& name) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "actors/sim/clearance_grid.h"
@@ -12,8 +13,8 @@
 namespace lsnav::actors::env {
 
 // A loaded map with what every environment on it shares: geometry, the start/goal
-// sampler and the grids that give shortest paths, for SPL and around UNSAFE regions. Immutable, so one instance
-// serves any number of environments and threads.
+// sampler and the grids that give shortest paths, for SPL and around UNSAFE regions.
+// Immutable, so one instance serves any number of environments and threads.
 class NavMap {
  public:
   // Loads and validates `name_or_path`; nullptr and `error` on failure.
@@ -40,7 +41,9 @@ class NavMap {
   sim::MapGeometry geometry_;
   sim::PoseSampler sampler_;
   sim::ClearanceGrid path_grid_;
-  sim::ClearanceGrid safe_path_grid_;
+  // Only for a map with UNSAFE regions; without any, the safe path is the shortest one,
+  // and neither the grid nor a second search per episode is needed.
+  std::optional<sim::ClearanceGrid> safe_path_grid_;
 };
 
 }  // namespace lsnav::actors::env
