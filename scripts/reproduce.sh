@@ -7,7 +7,8 @@
 #   scripts/reproduce.sh [--smoke] [--out DIR] [--seeds "1 2"] [EXPERIMENT...]
 #
 # Resumable, split by run: a run whose result JSON (DIR/runs/<experiment>_s<seed>.json)
-# exists is not redone; delete that file to redo it. Training runs go to runs/reproduce/
+# exists is not redone; delete that file to redo its evaluation, and its run directory too
+# to retrain it. Training runs go to runs/reproduce/
 # (DIR/train with --smoke), out of docs/. Each result JSON carries the commit
 # lsnav was built from and the effective config's hash (from the run's summary.json).
 # Run time on the 2-core reference VM: 10 runs x (15 min training + ~3 min evaluation),
@@ -29,7 +30,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-[ ${#experiments[@]} -gt 0 ] || experiments=(full no_rlost mlp ground_truth)
+[ ${#experiments[@]} -gt 0 ] || experiments=(full no_rlost mlp ground_truth)  # the issue's four
 
 # Seeds per experiment (the thresholds apply to the mean over them) and the budget.
 declare -A seeds=([full]="1 2 3" [no_rlost]="1 2 3" [mlp]="1 2" [ground_truth]="1 2")
@@ -52,31 +53,42 @@ start=$(date +%s)
 for experiment in "${experiments[@]}"; do
   config=configs/experiments/$experiment.textproto
   [ -f "$config" ] || { echo "reproduce.sh: no experiment '$experiment' ($config)" >&2; exit 2; }
-  for seed in ${seeds[$experiment]}; do
+  # An experiment outside the table above (a screen of one change) runs --seeds, else seed 1.
+  for seed in ${seeds[$experiment]:-${seeds_set:-1}}; do
     name=${experiment}_s$seed
     result=$out/runs/$name.json
     [ -f "$result" ] && { echo "reproduce.sh: $name done ($result)"; continue; }
     run=$train_dir/$name
-    rm -rf "$run"
-    echo "reproduce.sh: training $name for $minutes min"
-    "$lsnav" train --config "$config" --set seed="$seed" --actors 2 --minutes "$minutes" --out "$run" \
-      "${local_only[@]}" > "$run.log" 2>&1 || { echo "reproduce.sh: $name failed, see $run.log" >&2; exit 1; }
+    # A finished training (its model.pt and summary.json are written last) is kept: only
+    # its evaluation is redone. Delete the run directory too to retrain.
+    if [ -f "$run/model.pt" ] && [ -f "$run/summary.json" ]; then
+      echo "reproduce.sh: $name trained ($run), evaluating it"
+    else
+      rm -rf "$run"
+      echo "reproduce.sh: training $name for $minutes min"
+      "$lsnav" train --config "$config" --set seed="$seed" --actors 2 --minutes "$minutes" --out "$run" \
+        "${local_only[@]}" > "$run.log" 2>&1 || { echo "reproduce.sh: $name failed, see $run.log" >&2; exit 1; }
+    fi
     # The evaluation suite, each with the shipped environment (LOST ends episodes for every
     # agent) and the scan-matcher pose; seed 7 for every run, so all agents meet the same starts.
+    # All of them run before anything is written: a failed evaluation stops the script
+    # instead of leaving a result file with a hole in it.
     evaluate() {
-      "$lsnav" eval --checkpoint "$run/model.pt" --pose scan_matcher --seed 7 --json "$@"
+      local label=$1 summary; shift
+      summary=$("$lsnav" eval --checkpoint "$run/model.pt" --pose scan_matcher --seed 7 --json "$@") ||
+        { echo "reproduce.sh: $name's evaluation '$label' failed (lsnav eval $*)" >&2; exit 1; }
+      evaluations+=("{\"name\":\"$label\",\"summary\":$summary}")
     }
-    {
-      printf '{"experiment":"%s","seed":%s,"training":%s,"evaluations":[' "$experiment" "$seed" "$(cat "$run/summary.json")"
-      printf '{"name":"train","summary":%s},' "$(evaluate --map train --episodes $episodes_train)"
-      printf '{"name":"corridor","summary":%s},' "$(evaluate --map corridor --scenario all --episodes $episodes_scenarios)"
-      for k in 1 2 3; do
-        printf '{"name":"unseen_%s","summary":%s},' "$k" "$(evaluate --map unseen_$k --episodes $episodes_unseen)"
-      done
-      printf '{"name":"pilaster_corridor","summary":%s},' \
-        "$(evaluate --map pilaster_corridor --scenario all --episodes $episodes_scenarios)"
-      printf '{"name":"aisles","summary":%s}]}\n' "$(evaluate --map aisles --scenario all --episodes $episodes_scenarios)"
-    } > "$result.tmp"
+    evaluations=()
+    evaluate train --map train --episodes $episodes_train
+    evaluate corridor --map corridor --scenario all --episodes $episodes_scenarios
+    for k in 1 2 3; do
+      evaluate unseen_$k --map unseen_$k --episodes $episodes_unseen
+    done
+    evaluate pilaster_corridor --map pilaster_corridor --scenario all --episodes $episodes_scenarios
+    evaluate aisles --map aisles --scenario all --episodes $episodes_scenarios
+    (IFS=,; printf '{"experiment":"%s","seed":%s,"training":%s,"evaluations":[%s]}\n' \
+      "$experiment" "$seed" "$(cat "$run/summary.json")" "${evaluations[*]}") > "$result.tmp"
     mv "$result.tmp" "$result"
   done
 done
