@@ -77,14 +77,25 @@ struct Trainer::Model {
 };
 
 Trainer::Trainer(const proto::ExperimentConfig& config, uint64_t seed)
-    : config_(config), layout_(config.network()) {
+    : config_(config), layout_(config.network()), schedule_(config.learner()) {
   torch::manual_seed(seed);
   torch::set_num_threads(config.learner().torch_threads());
   model_ = std::make_unique<Model>(config.network(), config.learner());
   model_->target->FromFlat(layout_, model_->online->ToFlat(layout_));
+  ApplyLearningRate();
 }
 
 Trainer::~Trainer() = default;
+
+void Trainer::ApplyLearningRate() {
+  const double rate = schedule_.At(updates_);
+  for (auto& group : model_->optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+}
+
+double Trainer::learning_rate() const {
+  return static_cast<const torch::optim::AdamOptions&>(model_->optimizer.param_groups().front().options()).lr();
+}
 
 struct Trainer::ForwardPass {
   torch::Tensor q;  // [steps + 1, B, A], online, with gradient
@@ -190,6 +201,7 @@ UpdateStats Trainer::Update(const std::vector<SampledSequence>& samples, std::ve
   }
   model_->optimizer.step();
   ++updates_;
+  ApplyLearningRate();
   if (updates_ % learner.target_update_period() == 0) model_->target->FromFlat(layout_, model_->online->ToFlat(layout_));
 
   // Priorities from |delta| over each sequence's trained steps.
@@ -287,6 +299,7 @@ bool Trainer::Load(const std::string& path, std::string* error) {
     model_->optimizer.load(optimizer);
     archive.read("updates", updates);
     updates_ = updates.item<int64_t>();
+    ApplyLearningRate();  // a resumed run continues its schedule, not the saved step size
   } catch (const c10::Error& e) {
     *error = path + ": not a readable lsnav checkpoint (" + OneLine(e.what_without_backtrace()) + ")";
     return false;

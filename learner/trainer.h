@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/nn/network_layout.h"
+#include "learner/learning_rate_schedule.h"
 #include "learner/replay/recurrent_replay.h"
 #include "lsnav/proto/config.pb.h"
 
@@ -49,6 +50,8 @@ class Trainer {
   const common::NetworkLayout& layout() const { return layout_; }
   int64_t updates() const { return updates_; }
   int64_t skipped_updates() const { return skipped_updates_; }
+  // The step size the next update takes (LearningRateSchedule at updates()).
+  double learning_rate() const;
 
   // Checkpoints hold the model, the target, the optimiser, the update count and the
   // config, written atomically (temporary file, fsync, rename). Load fails with one
@@ -69,8 +72,10 @@ class Trainer {
   // The online Q-values (with their gradient), the targets and the mask for a batch.
   ForwardPass Forward(const std::vector<SampledSequence>& samples) const;
   bool Write(const std::string& path, bool with_training_state, std::string* error) const;
+  void ApplyLearningRate();
   const proto::ExperimentConfig config_;
   const common::NetworkLayout layout_;
+  const LearningRateSchedule schedule_;
   std::unique_ptr<Model> model_;
   int64_t updates_ = 0;
   int64_t skipped_updates_ = 0;

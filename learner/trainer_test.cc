@@ -126,6 +126,25 @@ TEST(Trainer, CheckpointRestoresQValuesBitForBit) {
   EXPECT_EQ(restored.OnlineWeights(), trainer.OnlineWeights());
 }
 
+TEST(Trainer, StepsAtTheAnnealedLearningRateAndAResumedRunKeepsItsPlaceInTheSchedule) {
+  const auto config = Config({"learner.learning_rate=1e-3", "learner.final_learning_rate=1e-4",
+                              "learner.learning_rate_decay_updates=4"});
+  Trainer trainer(config, 1);
+  std::mt19937_64 rng(3);
+  std::vector<double> priorities;
+  EXPECT_DOUBLE_EQ(trainer.learning_rate(), 1e-3);
+  for (int i = 0; i < 2; ++i) trainer.Update(BanditBatch(config, &rng), &priorities);
+  EXPECT_NEAR(trainer.learning_rate(), 5.5e-4, 1e-12);
+  const auto path = tests::TempPath("annealed.ckpt");
+  std::string error;
+  ASSERT_TRUE(trainer.Save(path, &error)) << error;
+  Trainer restored(config, 1);
+  ASSERT_TRUE(restored.Load(path, &error)) << error;
+  EXPECT_NEAR(restored.learning_rate(), 5.5e-4, 1e-12);
+  for (int i = 0; i < 3; ++i) trainer.Update(BanditBatch(config, &rng), &priorities);
+  EXPECT_NEAR(trainer.learning_rate(), 1e-4, 1e-12);
+}
+
 TEST(Trainer, CorruptOrMismatchedCheckpointIsAClearError) {
   const auto config = Config();
   const auto garbage = tests::TempPath("garbage.ckpt");

@@ -83,8 +83,9 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
 
   log10_det_sum_ = 0;
   geodesic_ = sim::GeodesicField();
-  if (config_.env().reward().shaping() == proto::TRUE_GEODESIC) {
-    geodesic_ = map_->GeodesicTo(goal);
+  const proto::ShapingDistance shaping = config_.env().reward().shaping();
+  if (shaping != proto::ESTIMATED_STRAIGHT_LINE) {
+    geodesic_ = shaping == proto::TRUE_SAFE_GEODESIC ? map_->SafeGeodesicTo(goal) : map_->GeodesicTo(goal);
     // A scenario's start or goal off the path grid: the straight line for the whole
     // episode, since its values do not compare with the field's.
     if (!std::isfinite(geodesic_.DistanceFrom(start.position()))) geodesic_ = sim::GeodesicField();
@@ -101,10 +102,11 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
 }
 
 double NavEnv::ShapingDistance(const common::Pose2& truth, const common::Pose2& estimate) const {
-  if (config_.env().reward().shaping() != proto::TRUE_GEODESIC) return GoalDistance(estimate, goal_);
+  if (config_.env().reward().shaping() == proto::ESTIMATED_STRAIGHT_LINE) return GoalDistance(estimate, goal_);
   if (!geodesic_.usable()) return GoalDistance(truth, goal_);
   const double d = geodesic_.DistanceFrom(truth.position());
-  return std::isfinite(d) ? d : last_distance_;  // wedged against a wall for a step: no progress
+  // Wedged against a wall for a step, or inside an UNSAFE region (TRUE_SAFE_GEODESIC): no progress.
+  return std::isfinite(d) ? d : last_distance_;
 }
 
 void NavEnv::Observe(const common::Pose2& estimate) {

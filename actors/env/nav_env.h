@@ -57,7 +57,8 @@ double Reward(proto::Outcome outcome, double progress, const proto::RewardOption
 //      elsewhere: a localisation failure);
 //   4. otherwise distance_rate * (d_{t-1} - d_t), d being env.reward.shaping's distance:
 //      the estimated straight-line one the agent observes (the paper), or the true
-//      shortest path (TRUE_GEODESIC); TIMEOUT after max_steps ends the episode with that
+//      shortest path (TRUE_GEODESIC), or that path kept out of UNSAFE regions
+//      (TRUE_SAFE_GEODESIC); TIMEOUT after max_steps ends the episode with that
 //      reward.
 // Not thread-safe; one per actor thread.
 class NavEnv {
@@ -99,7 +100,7 @@ class NavEnv {
   std::mt19937_64 rng_;
 
   Eigen::Vector2d goal_;
-  sim::GeodesicField geodesic_;  // TRUE_GEODESIC only; unusable if the start cannot reach the goal
+  sim::GeodesicField geodesic_;  // the geodesic shapings only; unusable if the start cannot reach the goal
   double last_distance_ = 0;     // ShapingDistance after the previous step
   double log10_det_sum_ = 0;
   std::vector<float> scan_, beams_;

@@ -32,6 +32,10 @@ class NavMap {
   double SafeShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
   // Shortest-path distance to `goal` from anywhere, on the same grid (for shaping).
   sim::GeodesicField GeodesicTo(const Eigen::Vector2d& goal) const { return {path_grid_, goal}; }
+  // The same around UNSAFE regions: +infinity inside one.
+  sim::GeodesicField SafeGeodesicTo(const Eigen::Vector2d& goal) const {
+    return {safe_path_grid_ ? *safe_path_grid_ : path_grid_, goal};
+  }
   // A scenario by name, or nullptr.
   const proto::Scenario* FindScenario(const std::string& name) const;
 

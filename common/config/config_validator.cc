@@ -284,6 +284,13 @@ void ValidateLearner(const proto::LearnerOptions& o, const Rules& r) {
   r.AtLeast("torch_threads", o.torch_threads(), 1);
   r.AtLeast("publish_weights_every", o.publish_weights_every(), 1);
   r.Positive("checkpoint_period_s", o.checkpoint_period_s());
+  r.AtLeast("learning_rate_decay_updates", o.learning_rate_decay_updates(), 0);
+  if (o.learning_rate_decay_updates() > 0) {
+    r.Positive("final_learning_rate", o.final_learning_rate());
+    if (o.final_learning_rate() > o.learning_rate())
+      r.Fail("final_learning_rate", fmt::format("an annealed rate must not grow: {} > learning_rate {}",
+                                                o.final_learning_rate(), o.learning_rate()));
+  }
 }
 
 void ValidateActor(const proto::ActorOptions& o, const Rules& r) {

@@ -41,6 +41,18 @@ TEST(ConfigValidator, OverlapMustCoverBurnIn) {
   EXPECT_EQ(OnlyError(config), "replay.sequence_overlap: must be >= replay.burn_in (5), got 4");
 }
 
+TEST(ConfigValidator, AnAnnealedLearningRateNeedsAPositiveFinalRateNoLargerThanTheFirst) {
+  auto config = PaperConfig();
+  config.mutable_learner()->set_learning_rate_decay_updates(1000);
+  EXPECT_EQ(OnlyError(config), "learner.final_learning_rate: must be > 0, got 0");
+  config.mutable_learner()->set_final_learning_rate(2e-3);
+  EXPECT_EQ(OnlyError(config), "learner.final_learning_rate: an annealed rate must not grow: 0.002 > learning_rate 0.001");
+  config.mutable_learner()->set_final_learning_rate(1e-4);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+  config.mutable_learner()->set_learning_rate_decay_updates(-1);
+  EXPECT_EQ(OnlyError(config), "learner.learning_rate_decay_updates: must be >= 0, got -1");
+}
+
 TEST(ConfigValidator, RejectsPositiveRLost) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_r_lost(5);
