@@ -38,7 +38,7 @@ double NavMap::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& 
 }
 
 double NavMap::SafeShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
-  return safe_path_grid_ ? safe_path_grid_->ShortestPath(from, to) : ShortestPath(from, to);
+  return SafePathGrid().ShortestPath(from, to);
 }
 
 const proto::Scenario* NavMap::FindScenario(const std::string& name) const {

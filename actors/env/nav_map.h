@@ -34,7 +34,7 @@ class NavMap {
   sim::GeodesicField GeodesicTo(const Eigen::Vector2d& goal) const { return {path_grid_, goal}; }
   // The same around UNSAFE regions: +infinity inside one.
   sim::GeodesicField SafeGeodesicTo(const Eigen::Vector2d& goal) const {
-    return {safe_path_grid_ ? *safe_path_grid_ : path_grid_, goal};
+    return {SafePathGrid(), goal};
   }
   // A scenario by name, or nullptr.
   const proto::Scenario* FindScenario(const std::string& name) const;
@@ -48,6 +48,7 @@ class NavMap {
   // Only for a map with UNSAFE regions; without any, the safe path is the shortest one,
   // and neither the grid nor a second search per episode is needed.
   std::optional<sim::ClearanceGrid> safe_path_grid_;
+  const sim::ClearanceGrid& SafePathGrid() const { return safe_path_grid_ ? *safe_path_grid_ : path_grid_; }
 };
 
 }  // namespace lsnav::actors::env
