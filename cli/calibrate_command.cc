@@ -21,14 +21,18 @@ struct CalibrateFlags {
   std::string csv;
 };
 
-// Every scan of the drives, for plots and checks outside lsnav.
-std::string ScansCsv(const actors::env::HealthDataset& d) {
-  std::string csv = "trajectory,travel_m,error_m,label,x,y,in_unsafe,configured_score\n";
+// Every scan of the drives, with every candidate's score, for plots and checks outside lsnav.
+std::string ScansCsv(const actors::env::HealthDataset& d, const std::vector<actors::env::HealthCandidate>& candidates) {
+  std::string csv = "trajectory,travel_m,error_m,label,x,y,theta,in_unsafe,configured_score";
+  for (const actors::env::HealthCandidate& c : candidates) csv += "," + c.name;
+  csv += "\n";
   for (size_t i = 0; i < d.scans.size(); ++i) {
     const auto& s = d.scans[i];
-    csv += fmt::format("{},{:.4f},{:.4f},{},{:.3f},{:.3f},{},{:.6g}\n", s.trajectory, s.travel_m, s.error_m,
-                       static_cast<int>(s.label), d.positions[i].x(), d.positions[i].y(), d.in_unsafe[i] ? 1 : 0,
-                       d.configured_scores[i]);
+    csv += fmt::format("{},{:.4f},{:.4f},{},{:.3f},{:.3f},{:.4f},{},{:.6g}", s.trajectory, s.travel_m, s.error_m,
+                       static_cast<int>(s.label), d.positions[i].x(), d.positions[i].y(), d.headings[i],
+                       d.in_unsafe[i] ? 1 : 0, d.configured_scores[i]);
+    for (const std::vector<double>& scores : d.candidate_scores) csv += fmt::format(",{:.6g}", scores[i]);
+    csv += "\n";
   }
   return csv;
 }
@@ -50,7 +54,7 @@ int Run(const CalibrateFlags& flags) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  if (!flags.csv.empty() && !common::WriteFileAtomically(flags.csv, ScansCsv(dataset), &error)) {
+  if (!flags.csv.empty() && !common::WriteFileAtomically(flags.csv, ScansCsv(dataset, candidates), &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }

@@ -55,6 +55,18 @@ TEST(Calibrate, AnUnknownDriverIsOneClearLine) {
   EXPECT_NE(run.out.find("unknown driver 'bogus'"), std::string::npos) << run.out;
 }
 
+TEST(Calibrate, TheCsvHoldsEveryScanWithEveryCandidatesScore) {
+  const std::string csv = lsnav::tests::TempPath("scans.csv");
+  const auto run = Execute(std::string(LSNAV_BIN) + " calibrate --map corridor --drivers scripted --trajectories 2 --csv " + csv);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_EQ(Execute("head -1 " + csv).out,
+            "trajectory,travel_m,error_m,label,x,y,theta,in_unsafe,configured_score,det_c_point_to_line,"
+            "det_c_map_gradient,worst_std,worst_std_3_of_5,filter_q1e-3,filter_q1e-2\n");
+  // Every row as wide as the header, and more than a handful of scans.
+  EXPECT_EQ(Execute("awk -F, 'NF != 15' " + csv + " | wc -l").out, "0\n");
+  EXPECT_GT(std::stoi(Execute("wc -l < " + csv).out), 100);
+}
+
 TEST(Config, TheOldThresholdFieldIsRejectedByName) {
   const std::string file = lsnav::tests::TempPath("old.textproto");
   Execute("sed 's/  lost_termination: true/  det_threshold: 1.2e-16\\n  lost_termination: true/' configs/paper.textproto > " +

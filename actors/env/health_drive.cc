@@ -36,6 +36,7 @@ class Recorder {
     last_ = truth;
     error_.push_back((estimate.matched_pose.position() - truth.position()).norm());
     dataset_->positions.push_back(truth.position());
+    dataset_->headings.push_back(truth.theta);
     dataset_->in_unsafe.push_back(geometry_.InRegion(truth.position(), proto::UNSAFE));
     dataset_->configured_scores.push_back(estimate.health_score);
     for (size_t c = 0; c < detectors_.size(); ++c) {
@@ -141,6 +142,7 @@ void HealthDataset::Append(const HealthDataset& other) {
     scans.push_back(s);
   }
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());
+  headings.insert(headings.end(), other.headings.begin(), other.headings.end());
   in_unsafe.insert(in_unsafe.end(), other.in_unsafe.begin(), other.in_unsafe.end());
   configured_scores.insert(configured_scores.end(), other.configured_scores.begin(), other.configured_scores.end());
   candidate_scores.resize(std::max(candidate_scores.size(), other.candidate_scores.size()));

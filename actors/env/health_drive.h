@@ -41,6 +41,7 @@ struct HealthDriveOptions {
 struct HealthDataset {
   std::vector<slam::LabelledScan> scans;
   std::vector<Eigen::Vector2d> positions;  // true
+  std::vector<double> headings;            // true, radians
   std::vector<bool> in_unsafe;             // inside a drawn UNSAFE region
   std::vector<double> configured_scores;
   std::vector<std::vector<double>> candidate_scores;  // [candidate][scan]
