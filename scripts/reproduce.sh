@@ -89,19 +89,30 @@ for experiment in "${experiments[@]}"; do
     evaluate aisles --map aisles --scenario all --episodes $episodes_scenarios
     (IFS=,; printf '{"experiment":"%s","seed":%s,"training":%s,"evaluations":[%s]}\n' \
       "$experiment" "$seed" "$(cat "$run/summary.json")" "${evaluations[*]}") > "$result.tmp"
+    # The curves need only each episode's outcome: a thin copy of the episode log (about
+    # 100 kB) is kept beside the result, since the run directory (megabytes) is not.
+    mkdir -p "$out/runs/$name"
+    grep -o '"outcome":"[A-Z_]*"' "$run/episodes.jsonl" | sed 's/.*/{&}/' > "$out/runs/$name/episodes.jsonl"
     mv "$result.tmp" "$result"
   done
 done
 
 "$lsnav" results "$out"/runs/*.json --markdown "$out/tables.md"
 for experiment in "${experiments[@]}"; do
-  # Every seed trained so far, not only this invocation's --seeds: a resumed experiment
-  # keeps all its curves.
-  runs=()
-  for run in "$train_dir/${experiment}"_s*/; do
-    [ -f "$run/episodes.jsonl" ] && runs+=("${run%/}")
+  # Every seed with a result, not only this invocation's --seeds: a resumed experiment
+  # keeps all its curves. A result without its thin episode log (made before they were
+  # kept) leaves the committed figure as it is rather than drop that seed from it.
+  runs=() missing=()
+  for result in "$out/runs/${experiment}"_s*.json; do
+    [ -f "$result" ] || continue
+    log_dir=${result%.json}
+    if [ -f "$log_dir/episodes.jsonl" ]; then runs+=("$log_dir"); else missing+=("$(basename "$log_dir")"); fi
   done
-  [ ${#runs[@]} -gt 0 ] || { echo "reproduce.sh: no training logs of $experiment under $train_dir for its curves"; continue; }
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "reproduce.sh: curves_$experiment.svg kept as it is: no episode log of ${missing[*]} in $out/runs"
+    continue
+  fi
+  [ ${#runs[@]} -gt 0 ] || { echo "reproduce.sh: no results of $experiment in $out/runs for its curves"; continue; }
   "$lsnav" curves "${runs[@]}" --out "$out/curves_$experiment.svg" --title "lsnav $experiment: training on train, per seed"
 done
 echo "reproduce.sh: results in $out (tables.md, curves_*.svg, runs/*.json) after $(( $(date +%s) - start )) s"

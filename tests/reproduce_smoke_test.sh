@@ -15,7 +15,16 @@ for experiment in full no_rlost mlp ground_truth; do
   done
   grep -q "^| $experiment |" "$out/tables.md" || { echo "FAIL: tables.md has no row for $experiment"; exit 1; }
   xmllint --noout "$out/curves_$experiment.svg"
+  # The curve's data outlives the run directory: one outcome per training episode.
+  episodes=$(grep -o '"episodes":"[0-9]*"' "$result" | grep -o '[0-9]\+')
+  [ "$(grep -c '^{"outcome":"[A-Z_]*"}$' "$out/runs/${experiment}_s1/episodes.jsonl")" = "$episodes" ] ||
+    { echo "FAIL: $out/runs/${experiment}_s1/episodes.jsonl does not hold $episodes outcomes"; exit 1; }
 done
+# Without the run directories the curves are drawn again from those logs.
+rm -rf "$out/train"
+rm "$out/curves_full.svg"
+scripts/reproduce.sh --smoke --out "$out" full > /dev/null
+xmllint --noout "$out/curves_full.svg"
 # A second run resumes: every result exists, so nothing is trained again.
 scripts/reproduce.sh --smoke --out "$out" | grep -c "done (" | grep -qx 4 || { echo "FAIL: the rerun did not resume"; exit 1; }
 echo "reproduce smoke: PASS"
