@@ -26,6 +26,7 @@ add_library(lsnav_slam STATIC
   slam/occupancy_grid.cc
   slam/point_to_line.cc
   slam/pose_covariance.cc
+  slam/scan_localisability.cc
   slam/scan_matcher.cc
   slam/scripted_robot.cc
   slam/waypoint_driver.cc)
@@ -34,7 +35,7 @@ target_link_libraries(lsnav_slam PUBLIC lsnav_sim lsnav_common Eigen3::Eigen)
 lsnav_add_test(slam_test
   SOURCES slam/occupancy_grid_test.cc slam/point_to_line_test.cc slam/pose_covariance_test.cc
           slam/scan_matcher_test.cc slam/lost_detector_test.cc slam/drift_label_test.cc
-          slam/detection_metrics_test.cc slam/degenerate_remap_test.cc
+          slam/detection_metrics_test.cc slam/degenerate_remap_test.cc slam/scan_localisability_test.cc
   LIBS lsnav_slam LABELS sanitize)
 
 # The navigation task: eq. 8 rewards, outcomes, observations from the estimated pose.

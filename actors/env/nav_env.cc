@@ -85,10 +85,12 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   geodesic_ = sim::GeodesicField();
   const proto::ShapingDistance shaping = config_.env().reward().shaping();
   if (shaping != proto::ESTIMATED_STRAIGHT_LINE) {
-    geodesic_ = shaping == proto::TRUE_SAFE_GEODESIC ? map_->SafeGeodesicTo(goal) : map_->GeodesicTo(goal);
-    // A scenario's start or goal off the path grid (or, for the safe field, inside an
-    // UNSAFE region): the straight line for the whole episode, since its values do not
-    // compare with the field's.
+    geodesic_ = shaping == proto::TRUE_SAFE_GEODESIC          ? map_->SafeGeodesicTo(goal)
+                : shaping == proto::TRUE_LOCALISABLE_GEODESIC ? map_->LocalisableGeodesicTo(goal)
+                                                              : map_->GeodesicTo(goal);
+    // A scenario's start or goal off the path grid (or, for the safe fields, inside an
+    // UNSAFE region or a poorly localisable place): the straight line for the whole
+    // episode, since its values do not compare with the field's.
     if (!std::isfinite(geodesic_.DistanceFrom(start.position()))) geodesic_ = sim::GeodesicField();
   }
   last_distance_ = ShapingDistance(start, believed);

@@ -117,13 +117,14 @@ TEST(NavEnv, GeodesicShapingPaysTheTrueShortestPathsProgressNotTheStraightLines)
   EXPECT_LT(total, 0.5 * 1.2 * config.env().reward().distance_rate());
 }
 
-TEST(NavEnv, SafeGeodesicShapingPaysNothingForHeadingIntoAnUnsafeCorridor) {
+TEST(NavEnv, TheSafeShapingsPayNothingForHeadingIntoAnUnsafeCorridor) {
   // East from room A's corridor mouth: 0.7 m in the room, then 0.5 m into the UNSAFE corridor.
-  double total[2] = {0, 0};
-  const char* shapings[2] = {"TRUE_GEODESIC", "TRUE_SAFE_GEODESIC"};
-  for (int k = 0; k < 2; ++k) {
+  double total[3] = {0, 0, 0};
+  const char* shapings[3] = {"TRUE_GEODESIC", "TRUE_SAFE_GEODESIC", "TRUE_LOCALISABLE_GEODESIC"};
+  for (int k = 0; k < 3; ++k) {
     SCOPED_TRACE(shapings[k]);
-    const auto config = Config({std::string("env.reward.shaping=") + shapings[k], "env.lost_termination=false"});
+    const auto config = Config({std::string("env.reward.shaping=") + shapings[k], "env.lost_termination=false",
+                                "env.reward.localisable_max_std_m=0.008"});
     NavEnv env(config, Map("corridor", config), 1);
     env.ResetTo({3.3, 2.0, 0.0}, {15.0, 2.0}, "");
     for (int i = 0; i < 30; ++i) {
@@ -136,6 +137,9 @@ TEST(NavEnv, SafeGeodesicShapingPaysNothingForHeadingIntoAnUnsafeCorridor) {
   EXPECT_GT(total[0], 0.9 * 1.2 * rate);  // the shortest path runs down the corridor
   EXPECT_LT(total[1], 0.0);               // the safe one starts at room A's north door
   EXPECT_GT(total[1], -0.8 * rate);        // and pays nothing once inside the corridor
+  // The field from the scans alone, which the labels do not reach: the corridor's first
+  // metres still see room A, so they are a pocket off the way round, and entering it costs.
+  EXPECT_LT(total[2], 0.0);
 }
 
 TEST(NavEnv, RecordsTheShortestPathThatKeepsOutOfUnsafeRegions) {

@@ -1,11 +1,35 @@
 #include "actors/env/nav_map.h"
 
+#include <set>
+
 #include "actors/sim/map_loader.h"
+#include "actors/slam/scan_localisability.h"
 
 namespace lsnav::actors::env {
 namespace {
 
 constexpr double kPathCell = 0.1;  // metres
+// Localisability is read on a coarser lattice: three scans per point, ~0.15 ms.
+constexpr double kLocalisabilityLattice = 0.2;  // metres
+
+// The path grid's components an episode can be in: those holding a cell of a SPAWN or
+// GOAL region or a scenario's start or goal; every component on a map without regions.
+// The space outside a building's walls is free too, and need not be scanned.
+std::set<int> UsedComponents(const sim::ClearanceGrid& grid, const sim::MapGeometry& geometry) {
+  std::set<int> used;
+  const bool regions = geometry.HasRegion(proto::SPAWN) || geometry.HasRegion(proto::GOAL);
+  for (const Eigen::Vector2d& c : grid.FreeCells([&](const Eigen::Vector2d& c) {
+         return !regions || geometry.InRegion(c, proto::SPAWN) || geometry.InRegion(c, proto::GOAL);
+       })) {
+    used.insert(grid.Component(c));
+  }
+  for (const proto::Scenario& s : geometry.map().scenarios()) {
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(s.start().x(), s.start().y()), Eigen::Vector2d(s.goal().x(), s.goal().y())}) {
+      if (grid.Component(p) >= 0) used.insert(grid.Component(p));
+    }
+  }
+  return used;
+}
 
 }  // namespace
 
@@ -15,7 +39,15 @@ NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
       path_grid_(geometry_, config.robot().radius_m(), kPathCell) {
   if (geometry_.HasRegion(proto::UNSAFE)) {
     safe_path_grid_.emplace(geometry_, config.robot().radius_m(), kPathCell,
-                            sim::ClearanceGrid::UnsafeRegions::kBlocked);
+                            [this](const Eigen::Vector2d& c) { return geometry_.InRegion(c, proto::UNSAFE); });
+  }
+  if (config.env().reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
+    slam::ScanLocalisability localisability(geometry_, config.lidar(), config.localisation(), kLocalisabilityLattice);
+    const double max_std = config.env().reward().localisable_max_std_m();
+    const std::set<int> used = UsedComponents(path_grid_, geometry_);
+    localisable_path_grid_.emplace(geometry_, config.robot().radius_m(), kPathCell, [&](const Eigen::Vector2d& c) {
+      return used.count(path_grid_.Component(c)) == 0 || localisability.WorstStd(c) > max_std;
+    });
   }
 }
 

@@ -36,6 +36,11 @@ class NavMap {
   sim::GeodesicField SafeGeodesicTo(const Eigen::Vector2d& goal) const {
     return {SafePathGrid(), goal};
   }
+  // The same around the places where one scan cannot pin the position (only with shaping
+  // TRUE_LOCALISABLE_GEODESIC; otherwise the plain field): +infinity inside one.
+  sim::GeodesicField LocalisableGeodesicTo(const Eigen::Vector2d& goal) const {
+    return {localisable_path_grid_ ? *localisable_path_grid_ : path_grid_, goal};
+  }
   // A scenario by name, or nullptr.
   const proto::Scenario* FindScenario(const std::string& name) const;
 
@@ -48,6 +53,8 @@ class NavMap {
   // Only for a map with UNSAFE regions; without any, the safe path is the shortest one,
   // and neither the grid nor a second search per episode is needed.
   std::optional<sim::ClearanceGrid> safe_path_grid_;
+  // Only when a shaping asks for it: a scan's localisability is evaluated at every cell.
+  std::optional<sim::ClearanceGrid> localisable_path_grid_;
   const sim::ClearanceGrid& SafePathGrid() const { return safe_path_grid_ ? *safe_path_grid_ : path_grid_; }
 };
 

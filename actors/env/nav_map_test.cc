@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "common/config/experiment_config.h"
@@ -17,6 +18,9 @@ proto::ExperimentConfig Config() {
   return config;
 }
 
+// configs/experiments/localisable_geodesic.textproto's threshold.
+constexpr double kLocalisableMaxStd = 0.008;
+
 // A 10 x 10 m room with a solid box at (2-5, 2-5) and the given regions.
 std::string LoadError(const std::string& regions) {
   const auto path = tests::TempPath("nav_map.textproto");
@@ -27,6 +31,38 @@ std::string LoadError(const std::string& regions) {
                       << regions;
   std::string error;
   return NavMap::Load(path, Config(), &error) ? "" : error;
+}
+
+// The localisable field's length of the way between a scenario's start and goal, over the
+// shortest path's.
+double LocalisableDetour(const std::string& map_name, const std::string& scenario) {
+  proto::ExperimentConfig config = Config();
+  config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
+  config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
+  std::string error;
+  const auto map = NavMap::Load(map_name, config, &error);
+  EXPECT_NE(map, nullptr) << error;
+  const proto::Scenario* s = map->FindScenario(scenario);
+  EXPECT_NE(s, nullptr);
+  const Eigen::Vector2d start(s->start().x(), s->start().y()), goal(s->goal().x(), s->goal().y());
+  return map->LocalisableGeodesicTo(goal).DistanceFrom(start) / map->ShortestPath(start, goal);
+}
+
+TEST(NavMap, TheLocalisableFieldGoesRoundASmoothCorridorThatNobodyLabelled) {
+  // `corridor`'s 10 m corridor is drawn UNSAFE, but the field never reads the labels: it
+  // finds the corridor from the scans alone, and takes the way round (the safe path).
+  EXPECT_GT(LocalisableDetour("corridor", "east"), 1.3);
+  // On `train` both drawn corridors are found, and the rooms stay joined the long way.
+  for (const char* scenario : {"A_to_B", "A_to_C"}) {
+    const double detour = LocalisableDetour("train", scenario);
+    EXPECT_GT(detour, 1.3) << scenario;
+    EXPECT_TRUE(std::isfinite(detour)) << scenario;
+  }
+}
+
+TEST(NavMap, TheLocalisableFieldKeepsALocalisableCorridorOpen) {
+  // `pilaster_corridor`'s corridor has pilasters every 2 m: the estimate holds there.
+  EXPECT_LT(LocalisableDetour("pilaster_corridor", "W_to_E"), 1.05);
 }
 
 TEST(NavMap, FreeSpawnAndGoalRegionsLoad) {

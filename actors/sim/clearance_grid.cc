@@ -14,7 +14,7 @@ constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
 ClearanceGrid::ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size,
-                             UnsafeRegions unsafe)
+                             const Blocked& blocked)
     : cell_size_(cell_size) {
   const auto& bounds = geometry.map().bounds();
   origin_ = {bounds.min().x(), bounds.min().y()};
@@ -26,8 +26,7 @@ ClearanceGrid::ClearanceGrid(const MapGeometry& geometry, double clearance, doub
   for (int i = 0; i < width_ * height_; ++i) {
     const Eigen::Vector2d c = Centre(i);
     free[i] = geometry.InBounds(c) && !geometry.InsideSolid(c) &&
-              geometry.DistanceToNearestWall(c) > clearance &&
-              (unsafe == UnsafeRegions::kPassable || !geometry.InRegion(c, proto::UNSAFE));
+              geometry.DistanceToNearestWall(c) > clearance && (blocked == nullptr || !blocked(c));
   }
   int next = 0;
   for (int seed = 0; seed < width_ * height_; ++seed) {

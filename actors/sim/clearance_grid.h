@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "actors/sim/map_geometry.h"
@@ -11,17 +12,17 @@ namespace lsnav::actors::sim {
 
 // The map's free space for a disc of radius `clearance`: a grid whose cells are free
 // when their centre is in bounds, outside every solid box and farther than `clearance`
-// from every wall (and, if asked, outside every UNSAFE region). Cells are grouped into
+// from every wall (and, if asked, not blocked by a caller's rule). Cells are grouped into
 // 8-connected components, so callers can tell whether one point is reachable from
 // another. Immutable after construction.
 class ClearanceGrid {
  public:
-  // Whether the map's UNSAFE regions count as free space.
-  enum class UnsafeRegions { kPassable, kBlocked };
+  // Whether a cell whose centre is otherwise free is taken out all the same (an UNSAFE
+  // region, a place where the lidar cannot localise); nullptr blocks nothing.
+  using Blocked = std::function<bool(const Eigen::Vector2d& centre)>;
 
   /// metres
-  ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size,
-                UnsafeRegions unsafe = UnsafeRegions::kPassable);
+  ClearanceGrid(const MapGeometry& geometry, double clearance, double cell_size, const Blocked& blocked = nullptr);
 
   bool Free(const Eigen::Vector2d& p) const;
   // Component id of the cell holding `p`, or -1 if it is not free.

@@ -43,7 +43,8 @@ TEST(ClearanceGrid, BlockedUnsafeRegionsForceTheLongWayRound) {
   region->mutable_rectangle()->mutable_max()->set_y(4);
   const MapGeometry geometry(map);
   const ClearanceGrid passable(geometry, 0.2, 0.05);
-  const ClearanceGrid blocked(geometry, 0.2, 0.05, ClearanceGrid::UnsafeRegions::kBlocked);
+  const ClearanceGrid blocked(geometry, 0.2, 0.05,
+                              [&](const Eigen::Vector2d& c) { return geometry.InRegion(c, proto::UNSAFE); });
   EXPECT_TRUE(std::isfinite(passable.ShortestPath({1, 1}, {5, 1})));
   EXPECT_TRUE(std::isinf(blocked.ShortestPath({1, 1}, {5, 1})));  // the gap was the only way
   EXPECT_FALSE(blocked.Free({3, 3.5}));

@@ -17,23 +17,13 @@ Localiser::Localiser(const proto::LocalisationOptions& options, const proto::Lid
                            options.unobserved_direction_std_m() > 0 || instruments.both_covariance_models),
       matcher_(options.scan_matcher()),
       detector_(options.lost_detector(), options.sigma_m()),
-      rng_(seed) {
-  for (int k = 0; k < lidar.num_samples(); ++k) {
-    const double angle = k * 2 * M_PI / lidar.num_samples();
-    unit_.emplace_back(std::cos(angle), std::sin(angle));
-  }
-}
+      rng_(seed),
+      unit_(BeamDirections(lidar.num_samples())) {}
 
 void Localiser::ExtractPoints(const std::vector<float>& scan) {
-  scan_points_.clear();
+  ExtractScanPoints(scan, unit_, lidar_.range_min_m(), lidar_.range_max_m(), &scan_points_);
   points_.clear();
-  // Readings at the limits carry no position: no return, or closer than the sensor sees.
-  const double lo = lidar_.range_min_m(), hi = lidar_.range_max_m();
-  for (int k = 0; k < static_cast<int>(scan.size()); ++k) {
-    if (scan[k] <= lo || scan[k] >= hi) continue;
-    scan_points_.push_back({scan[k] * unit_[k], k});
-    points_.push_back(scan_points_.back().point);
-  }
+  for (const ScanPoint& p : scan_points_) points_.push_back(p.point);
 }
 
 LocalisationEstimate Localiser::Reset(const common::Pose2& spawn, const std::vector<float>& scan) {

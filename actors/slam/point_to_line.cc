@@ -20,6 +20,24 @@ constexpr double kMaxLineness = 0.02;          // smaller / larger scatter eigen
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> BeamDirections(int num_samples) {
+  std::vector<Eigen::Vector2d> directions;
+  for (int k = 0; k < num_samples; ++k) {
+    const double angle = k * 2 * M_PI / num_samples;
+    directions.emplace_back(std::cos(angle), std::sin(angle));
+  }
+  return directions;
+}
+
+void ExtractScanPoints(const std::vector<float>& scan, const std::vector<Eigen::Vector2d>& directions,
+                       double range_min, double range_max, std::vector<ScanPoint>* points) {
+  points->clear();
+  for (int k = 0; k < static_cast<int>(scan.size()); ++k) {
+    if (scan[k] <= range_min || scan[k] >= range_max) continue;
+    points->push_back({scan[k] * directions[k], k});
+  }
+}
+
 std::vector<Eigen::Vector2d> EstimateNormals(const std::vector<ScanPoint>& points, bool short_faces) {
   const int n = static_cast<int>(points.size());
   std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());

@@ -14,6 +14,14 @@ struct ScanPoint {
   int beam;
 };
 
+// Directions of a scan's samples in the robot frame: sample k at k * 2pi / num_samples.
+std::vector<Eigen::Vector2d> BeamDirections(int num_samples);
+
+// A raw scan's returns as points in the robot frame, in beam order. Readings at the
+// limits carry no position: no return, or closer than the sensor sees.
+void ExtractScanPoints(const std::vector<float>& scan, const std::vector<Eigen::Vector2d>& directions,
+                       double range_min, double range_max, std::vector<ScanPoint>* points);
+
 // Surface normals at scan points, from their neighbours in the same scan (not from the
 // map, so the result does not depend on the map's cell size or update rule): a line is
 // fitted to the points of the beams within +-10 of each point, on the same unbroken run

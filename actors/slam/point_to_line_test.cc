@@ -24,11 +24,8 @@ Eigen::Matrix3d HessianAt(const std::string& map_name, const common::Pose2& pose
   std::vector<float> ranges;
   lidar.Scan(pose, &ranges);
   std::vector<ScanPoint> points;
-  for (int k = 0; k < static_cast<int>(ranges.size()); ++k) {
-    if (ranges[k] <= 0.12f || ranges[k] >= 3.5f) continue;
-    const double a = k * 2 * M_PI / ranges.size();
-    points.push_back({ranges[k] * Eigen::Vector2d(std::cos(a), std::sin(a)), k});
-  }
+  ExtractScanPoints(ranges, BeamDirections(static_cast<int>(ranges.size())), config.lidar().range_min_m(),
+                    config.lidar().range_max_m(), &points);
   return PointToLineHessian(points, EstimateNormals(points), pose);
 }
 

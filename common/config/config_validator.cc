@@ -169,6 +169,10 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
   }
   reward.Check(o.reward().r_false_arrival() <= 0, "r_false_arrival", "must be <= 0",
                o.reward().r_false_arrival());
+  if (o.reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
+    reward.Check(o.reward().localisable_max_std_m() > 0, "localisable_max_std_m",
+                 "must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC", o.reward().localisable_max_std_m());
+  }
 
   const Rules actions = r.Sub("actions");
   actions.Positive("linear_velocity", o.actions().linear_velocity());

@@ -53,6 +53,15 @@ TEST(ConfigValidator, AnAnnealedLearningRateNeedsAPositiveFinalRateNoLargerThanT
   EXPECT_EQ(OnlyError(config), "learner.learning_rate_decay_updates: must be >= 0, got -1");
 }
 
+TEST(ConfigValidator, TheLocalisableGeodesicNeedsItsThreshold) {
+  auto config = PaperConfig();
+  config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
+  EXPECT_EQ(OnlyError(config),
+            "env.reward.localisable_max_std_m: must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC, got 0");
+  config.mutable_env()->mutable_reward()->set_localisable_max_std_m(0.007);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+}
+
 TEST(ConfigValidator, RejectsPositiveRLost) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_r_lost(5);
