@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "common/config/experiment_config.h"
 #include "tests/temp_path.h"
@@ -33,36 +35,40 @@ std::string LoadError(const std::string& regions) {
   return NavMap::Load(path, Config(), &error) ? "" : error;
 }
 
-// The localisable field's length of the way between a scenario's start and goal, over the
-// shortest path's.
-double LocalisableDetour(const std::string& map_name, const std::string& scenario) {
+// The localisable field's length of the way between each scenario's start and goal, over
+// the shortest path's. The map is loaded once: its field costs a scan per lattice point.
+std::vector<double> LocalisableDetours(const std::string& map_name, const std::vector<std::string>& scenarios) {
   proto::ExperimentConfig config = Config();
   config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
   config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
   std::string error;
   const auto map = NavMap::Load(map_name, config, &error);
   EXPECT_NE(map, nullptr) << error;
-  const proto::Scenario* s = map->FindScenario(scenario);
-  EXPECT_NE(s, nullptr);
-  const Eigen::Vector2d start(s->start().x(), s->start().y()), goal(s->goal().x(), s->goal().y());
-  return map->LocalisableGeodesicTo(goal).DistanceFrom(start) / map->ShortestPath(start, goal);
+  std::vector<double> detours;
+  for (const std::string& scenario : scenarios) {
+    const proto::Scenario* s = map->FindScenario(scenario);
+    EXPECT_NE(s, nullptr) << scenario;
+    const Eigen::Vector2d start(s->start().x(), s->start().y()), goal(s->goal().x(), s->goal().y());
+    detours.push_back(map->LocalisableGeodesicTo(goal).DistanceFrom(start) / map->ShortestPath(start, goal));
+  }
+  return detours;
 }
 
 TEST(NavMap, TheLocalisableFieldGoesRoundASmoothCorridorThatNobodyLabelled) {
   // `corridor`'s 10 m corridor is drawn UNSAFE, but the field never reads the labels: it
   // finds the corridor from the scans alone, and takes the way round (the safe path).
-  EXPECT_GT(LocalisableDetour("corridor", "east"), 1.3);
+  EXPECT_GT(LocalisableDetours("corridor", {"east"})[0], 1.3);
   // On `train` both drawn corridors are found, and the rooms stay joined the long way.
-  for (const char* scenario : {"A_to_B", "A_to_C"}) {
-    const double detour = LocalisableDetour("train", scenario);
-    EXPECT_GT(detour, 1.3) << scenario;
-    EXPECT_TRUE(std::isfinite(detour)) << scenario;
+  const std::vector<double> train = LocalisableDetours("train", {"A_to_B", "A_to_C"});
+  for (const double detour : train) {
+    EXPECT_GT(detour, 1.3);
+    EXPECT_TRUE(std::isfinite(detour));
   }
 }
 
 TEST(NavMap, TheLocalisableFieldKeepsALocalisableCorridorOpen) {
   // `pilaster_corridor`'s corridor has pilasters every 2 m: the estimate holds there.
-  EXPECT_LT(LocalisableDetour("pilaster_corridor", "W_to_E"), 1.05);
+  EXPECT_LT(LocalisableDetours("pilaster_corridor", {"W_to_E"})[0], 1.05);
 }
 
 TEST(NavMap, FreeSpawnAndGoalRegionsLoad) {
