@@ -25,8 +25,7 @@ uint64_t PlaceSeed(const Eigen::Vector2d& p, int heading) {
 
 ScanLocalisability::ScanLocalisability(const sim::MapGeometry& geometry, const proto::LidarOptions& lidar,
                                        const proto::LocalisationOptions& localisation, double lattice_m)
-    : lidar_options_(lidar),
-      sigma_(localisation.sigma_m()),
+    : sigma_(localisation.sigma_m()),
       short_faces_(localisation.point_to_line_short_faces()),
       lidar_(lidar, geometry, 0),
       directions_(BeamDirections(lidar.num_samples())),
@@ -47,7 +46,7 @@ double ScanLocalisability::Compute(const Eigen::Vector2d& position) {
     const common::Pose2 pose{position.x(), position.y(), h * 2 * M_PI / kHeadings};
     lidar_.Reseed(PlaceSeed(position, h));
     lidar_.Scan(pose, &ranges_);
-    ExtractScanPoints(ranges_, directions_, lidar_options_.range_min_m(), lidar_options_.range_max_m(), &points_);
+    ExtractScanPoints(ranges_, directions_, lidar_.options().range_min_m(), lidar_.options().range_max_m(), &points_);
     const Eigen::Matrix3d hessian = PointToLineHessian(points_, EstimateNormals(points_, short_faces_), pose);
     stds[h] = WorstPositionStd(CovarianceMatrix(CovarianceFromHessian(hessian, sigma_)));
   }

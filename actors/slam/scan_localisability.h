@@ -32,7 +32,6 @@ class ScanLocalisability {
   double WorstStd(const Eigen::Vector2d& position);
 
  private:
-  const proto::LidarOptions lidar_options_;
   const double sigma_;
   const bool short_faces_;
   sim::Lidar lidar_;
