@@ -1,6 +1,9 @@
 #include "actors/env/nav_map.h"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <vector>
 
 #include "actors/sim/map_loader.h"
 #include "actors/slam/scan_localisability.h"
@@ -31,6 +34,28 @@ std::set<int> UsedComponents(const sim::ClearanceGrid& grid, const sim::MapGeome
   return used;
 }
 
+// The grid offsets within `radius`, (0, 0) included.
+std::vector<Eigen::Vector2d> DiscOffsets(double radius, double step) {
+  std::vector<Eigen::Vector2d> offsets;
+  const int n = static_cast<int>(radius / step + 1e-9);
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      if (std::hypot(i, j) * step <= radius + 1e-9) offsets.emplace_back(i * step, j * step);
+    }
+  }
+  return offsets;
+}
+
+// Whether the straight line from `a` to `b` keeps to the grid's free space. Sampled at half
+// a cell: a wall's band of clearance is at least two cells wide, so none is stepped over.
+bool InSight(const sim::ClearanceGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const int samples = static_cast<int>(std::ceil((b - a).norm() / (grid.cell_size() / 2)));
+  for (int k = 1; k <= samples; ++k) {
+    if (!grid.Free(a + (b - a) * (static_cast<double>(k) / samples))) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
@@ -43,10 +68,17 @@ NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
   }
   if (config.env().reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
     slam::ScanLocalisability localisability(geometry_, config.lidar(), config.localisation(), kLocalisabilityLattice);
-    const double max_std = config.env().reward().localisable_max_std_m();
+    const proto::RewardOptions& reward = config.env().reward();
     const std::set<int> used = UsedComponents(path_grid_, geometry_);
+    const auto weak = [&](const Eigen::Vector2d& p) {
+      return used.count(path_grid_.Component(p)) > 0 && localisability.WorstStd(p) > reward.localisable_max_std_m();
+    };
+    // In sight only: a weak place beyond a wall (a thin segment) is another room's.
+    const std::vector<Eigen::Vector2d> margin = DiscOffsets(reward.localisable_margin_m(), kPathCell);
     localisable_path_grid_.emplace(geometry_, config.robot().radius_m(), kPathCell, [&](const Eigen::Vector2d& c) {
-      return used.count(path_grid_.Component(c)) == 0 || localisability.WorstStd(c) > max_std;
+      if (used.count(path_grid_.Component(c)) == 0) return true;
+      return std::any_of(margin.begin(), margin.end(),
+                         [&](const Eigen::Vector2d& o) { return weak(c + o) && InSight(path_grid_, c, c + o); });
     });
   }
 }

@@ -66,6 +66,31 @@ TEST(NavMap, TheLocalisableFieldGoesRoundASmoothCorridorThatNobodyLabelled) {
   }
 }
 
+// `train`'s east-hall entry, the 1.3 m gap between the hall's west wall (x = 18.9) and its
+// first pillar: the agents taught without a margin passed it close to the wall, where the
+// estimate slipped and the detector ended most of their LOST episodes (docs/results.md).
+// Its weak places are a few cells, which the field's reading round a point steps past.
+TEST(NavMap, TheLocalisableMarginKeepsThePathOffAWeakPlacesEdge) {
+  const Eigen::Vector2d spot(19.4, -2.7), off_the_wall(19.6, -2.7);  // 0.5 and 0.7 m from it
+  const Eigen::Vector2d gallery(17.0, -5.5), hall(20.4, 3.0);
+  const auto field = [&](double margin) {
+    proto::ExperimentConfig config = Config();
+    config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
+    config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
+    config.mutable_env()->mutable_reward()->set_localisable_margin_m(margin);
+    std::string error;
+    const auto map = NavMap::Load("train", config, &error);
+    EXPECT_NE(map, nullptr) << error;
+    return map->LocalisableGeodesicTo(hall);
+  };
+  const sim::GeodesicField bare = field(0), widened = field(0.6);
+  EXPECT_TRUE(std::isfinite(bare.DistanceFrom(spot)));
+  EXPECT_FALSE(std::isfinite(widened.DistanceFrom(spot)));
+  EXPECT_FALSE(std::isfinite(widened.DistanceFrom(off_the_wall)));
+  // The entry stays open: the way in from the gallery is barely longer.
+  EXPECT_LT(widened.DistanceFrom(gallery), 1.05 * bare.DistanceFrom(gallery));
+}
+
 TEST(NavMap, TheLocalisableFieldKeepsALocalisableCorridorOpen) {
   // `pilaster_corridor`'s corridor has pilasters every 2 m: the estimate holds there.
   EXPECT_LT(LocalisableDetours("pilaster_corridor", {"W_to_E"})[0], 1.05);

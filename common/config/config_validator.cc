@@ -172,6 +172,8 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
   if (o.reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
     reward.Check(o.reward().localisable_max_std_m() > 0, "localisable_max_std_m",
                  "must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC", o.reward().localisable_max_std_m());
+    // Beyond a couple of metres it closes whole rooms, and its disc costs its square per cell.
+    reward.Closed("localisable_margin_m", o.reward().localisable_margin_m(), 0, 2);
   }
 
   const Rules actions = r.Sub("actions");

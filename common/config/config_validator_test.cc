@@ -60,6 +60,12 @@ TEST(ConfigValidator, TheLocalisableGeodesicNeedsItsThreshold) {
             "env.reward.localisable_max_std_m: must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC, got 0");
   config.mutable_env()->mutable_reward()->set_localisable_max_std_m(0.007);
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+  config.mutable_env()->mutable_reward()->set_localisable_margin_m(-0.1);
+  EXPECT_EQ(OnlyError(config), "env.reward.localisable_margin_m: must be in [0, 2], got -0.1");
+  config.mutable_env()->mutable_reward()->set_localisable_margin_m(5);
+  EXPECT_EQ(OnlyError(config), "env.reward.localisable_margin_m: must be in [0, 2], got 5");
+  config.mutable_env()->mutable_reward()->set_localisable_margin_m(0.4);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
 }
 
 TEST(ConfigValidator, RejectsPositiveRLost) {
