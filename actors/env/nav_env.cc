@@ -82,17 +82,11 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   AddPose(believed, trajectory_.mutable_estimated_poses());
 
   log10_det_sum_ = 0;
-  geodesic_ = sim::GeodesicField();
-  const proto::ShapingDistance shaping = config_.env().reward().shaping();
-  if (shaping != proto::ESTIMATED_STRAIGHT_LINE) {
-    geodesic_ = shaping == proto::TRUE_SAFE_GEODESIC          ? map_->SafeGeodesicTo(goal)
-                : shaping == proto::TRUE_LOCALISABLE_GEODESIC ? map_->LocalisableGeodesicTo(goal)
-                                                              : map_->GeodesicTo(goal);
-    // A scenario's start or goal off the path grid (or, for the safe fields, inside an
-    // UNSAFE region or a poorly localisable place): the straight line for the whole
-    // episode, since its values do not compare with the field's.
-    if (!std::isfinite(geodesic_.DistanceFrom(start.position()))) geodesic_ = sim::GeodesicField();
-  }
+  geodesic_ = map_->ShapingFieldTo(goal);  // unusable with the straight-line shaping
+  // A scenario's start or goal off the shaping's grid (closer to a wall than its
+  // clearance, or inside an UNSAFE region or a poorly localisable place): the straight
+  // line for the whole episode, since its values do not compare with the field's.
+  if (geodesic_.usable() && !std::isfinite(geodesic_.DistanceFrom(start.position()))) geodesic_ = sim::GeodesicField();
   last_distance_ = ShapingDistance(start, believed);
   step_ = EnvStep();
   step_.truth = start;

@@ -101,7 +101,7 @@ TEST(NavEnv, GeodesicShapingPaysTheTrueShortestPathsProgressNotTheStraightLines)
   auto nav_map = std::make_shared<const NavMap>(sim::WalledRoom(), config);
   NavEnv env(config, nav_map, 1);
   env.ResetTo({1.0, 1.0, 0.0}, {5.0, 1.0}, "");
-  const sim::GeodesicField field = nav_map->GeodesicTo({5.0, 1.0});
+  const sim::GeodesicField field = nav_map->ShapingFieldTo({5.0, 1.0});
   double previous = field.DistanceFrom({1.0, 1.0});
   double total = 0;
   for (int i = 0; i < 30; ++i) {  // 1.2 m straight at the wall, which is 2 m ahead

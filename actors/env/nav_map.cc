@@ -66,21 +66,28 @@ NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
     safe_path_grid_.emplace(geometry_, config.robot().radius_m(), kPathCell,
                             [this](const Eigen::Vector2d& c) { return geometry_.InRegion(c, proto::UNSAFE); });
   }
-  if (config.env().reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
-    slam::ScanLocalisability localisability(geometry_, config.lidar(), config.localisation(), kLocalisabilityLattice);
-    const proto::RewardOptions& reward = config.env().reward();
-    const std::set<int> used = UsedComponents(path_grid_, geometry_);
-    const auto weak = [&](const Eigen::Vector2d& p) {
-      return used.count(path_grid_.Component(p)) > 0 && localisability.WorstStd(p) > reward.localisable_max_std_m();
-    };
-    // In sight only: a weak place beyond a wall (a thin segment) is another room's.
-    const std::vector<Eigen::Vector2d> margin = DiscOffsets(reward.localisable_margin_m(), kPathCell);
-    localisable_path_grid_.emplace(geometry_, config.robot().radius_m(), kPathCell, [&](const Eigen::Vector2d& c) {
-      if (used.count(path_grid_.Component(c)) == 0) return true;
-      return std::any_of(margin.begin(), margin.end(),
-                         [&](const Eigen::Vector2d& o) { return weak(c + o) && InSight(path_grid_, c, c + o); });
-    });
+  if (config.env().reward().shaping() != proto::ESTIMATED_STRAIGHT_LINE) shaping_grid_.emplace(ShapingGrid(config));
+}
+
+sim::ClearanceGrid NavMap::ShapingGrid(const proto::ExperimentConfig& config) const {
+  const proto::RewardOptions& reward = config.env().reward();
+  const double clearance = config.robot().radius_m() + reward.shaping_clearance_m();
+  if (reward.shaping() == proto::TRUE_SAFE_GEODESIC) {
+    return {geometry_, clearance, kPathCell, [this](const Eigen::Vector2d& c) { return geometry_.InRegion(c, proto::UNSAFE); }};
   }
+  if (reward.shaping() != proto::TRUE_LOCALISABLE_GEODESIC) return {geometry_, clearance, kPathCell};
+  slam::ScanLocalisability localisability(geometry_, config.lidar(), config.localisation(), kLocalisabilityLattice);
+  const std::set<int> used = UsedComponents(path_grid_, geometry_);
+  const auto weak = [&](const Eigen::Vector2d& p) {
+    return used.count(path_grid_.Component(p)) > 0 && localisability.WorstStd(p) > reward.localisable_max_std_m();
+  };
+  // In sight only: a weak place beyond a wall (a thin segment) is another room's.
+  const std::vector<Eigen::Vector2d> margin = DiscOffsets(reward.localisable_margin_m(), kPathCell);
+  return {geometry_, clearance, kPathCell, [&](const Eigen::Vector2d& c) {
+            if (used.count(path_grid_.Component(c)) == 0) return true;
+            return std::any_of(margin.begin(), margin.end(),
+                               [&](const Eigen::Vector2d& o) { return weak(c + o) && InSight(path_grid_, c, c + o); });
+          }};
 }
 
 std::shared_ptr<const NavMap> NavMap::Load(const std::string& name_or_path,

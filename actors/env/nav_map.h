@@ -30,16 +30,13 @@ class NavMap {
   // The same, for a path that never enters an UNSAFE region (+infinity if there is none):
   // what an agent that keeps its localisation must at least drive.
   double SafeShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
-  // Shortest-path distance to `goal` from anywhere, on the same grid (for shaping).
-  sim::GeodesicField GeodesicTo(const Eigen::Vector2d& goal) const { return {path_grid_, goal}; }
-  // The same around UNSAFE regions: +infinity inside one.
-  sim::GeodesicField SafeGeodesicTo(const Eigen::Vector2d& goal) const {
-    return {SafePathGrid(), goal};
-  }
-  // The same around the places where one scan cannot pin the position (only with shaping
-  // TRUE_LOCALISABLE_GEODESIC; otherwise the plain field): +infinity inside one.
-  sim::GeodesicField LocalisableGeodesicTo(const Eigen::Vector2d& goal) const {
-    return {localisable_path_grid_ ? *localisable_path_grid_ : path_grid_, goal};
+  // The field the configured geodesic shaping pays progress along (env.reward.shaping):
+  // the shortest path to `goal` from anywhere, kept out of UNSAFE regions or poorly
+  // localisable places as the shaping says and env.reward.shaping_clearance_m farther
+  // from walls than the robot's radius; +infinity where that is blocked. Unusable with
+  // ESTIMATED_STRAIGHT_LINE.
+  sim::GeodesicField ShapingFieldTo(const Eigen::Vector2d& goal) const {
+    return shaping_grid_ ? sim::GeodesicField(*shaping_grid_, goal) : sim::GeodesicField();
   }
   // A scenario by name, or nullptr.
   const proto::Scenario* FindScenario(const std::string& name) const;
@@ -53,8 +50,10 @@ class NavMap {
   // Only for a map with UNSAFE regions; without any, the safe path is the shortest one,
   // and neither the grid nor a second search per episode is needed.
   std::optional<sim::ClearanceGrid> safe_path_grid_;
-  // Only when a shaping asks for it: a scan's localisability is evaluated at every cell.
-  std::optional<sim::ClearanceGrid> localisable_path_grid_;
+  // Only with a geodesic shaping. For TRUE_LOCALISABLE_GEODESIC a scan's localisability
+  // is evaluated at every cell.
+  std::optional<sim::ClearanceGrid> shaping_grid_;
+  sim::ClearanceGrid ShapingGrid(const proto::ExperimentConfig& config) const;
   const sim::ClearanceGrid& SafePathGrid() const { return safe_path_grid_ ? *safe_path_grid_ : path_grid_; }
 };
 

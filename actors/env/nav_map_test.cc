@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/config/experiment_config.h"
@@ -35,21 +38,33 @@ std::string LoadError(const std::string& regions) {
   return NavMap::Load(path, Config(), &error) ? "" : error;
 }
 
+// A map loaded with the localisable field at this margin, kept for the other tests: its
+// field costs a scan per lattice point (seconds under the sanitizers).
+std::shared_ptr<const NavMap> LocalisableMap(const std::string& map_name, double margin = 0) {
+  static std::map<std::pair<std::string, double>, std::shared_ptr<const NavMap>> loaded;
+  std::shared_ptr<const NavMap>& map = loaded[{map_name, margin}];
+  if (map == nullptr) {
+    proto::ExperimentConfig config = Config();
+    config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
+    config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
+    config.mutable_env()->mutable_reward()->set_localisable_margin_m(margin);
+    std::string error;
+    map = NavMap::Load(map_name, config, &error);
+    EXPECT_NE(map, nullptr) << error;
+  }
+  return map;
+}
+
 // The localisable field's length of the way between each scenario's start and goal, over
-// the shortest path's. The map is loaded once: its field costs a scan per lattice point.
+// the shortest path's.
 std::vector<double> LocalisableDetours(const std::string& map_name, const std::vector<std::string>& scenarios) {
-  proto::ExperimentConfig config = Config();
-  config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
-  config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
-  std::string error;
-  const auto map = NavMap::Load(map_name, config, &error);
-  EXPECT_NE(map, nullptr) << error;
+  const auto map = LocalisableMap(map_name);
   std::vector<double> detours;
   for (const std::string& scenario : scenarios) {
     const proto::Scenario* s = map->FindScenario(scenario);
     EXPECT_NE(s, nullptr) << scenario;
     const Eigen::Vector2d start(s->start().x(), s->start().y()), goal(s->goal().x(), s->goal().y());
-    detours.push_back(map->LocalisableGeodesicTo(goal).DistanceFrom(start) / map->ShortestPath(start, goal));
+    detours.push_back(map->ShapingFieldTo(goal).DistanceFrom(start) / map->ShortestPath(start, goal));
   }
   return detours;
 }
@@ -73,22 +88,36 @@ TEST(NavMap, TheLocalisableFieldGoesRoundASmoothCorridorThatNobodyLabelled) {
 TEST(NavMap, TheLocalisableMarginKeepsThePathOffAWeakPlacesEdge) {
   const Eigen::Vector2d spot(19.4, -2.7), off_the_wall(19.6, -2.7);  // 0.5 and 0.7 m from it
   const Eigen::Vector2d gallery(17.0, -5.5), hall(20.4, 3.0);
-  const auto field = [&](double margin) {
-    proto::ExperimentConfig config = Config();
-    config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
-    config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
-    config.mutable_env()->mutable_reward()->set_localisable_margin_m(margin);
-    std::string error;
-    const auto map = NavMap::Load("train", config, &error);
-    EXPECT_NE(map, nullptr) << error;
-    return map->LocalisableGeodesicTo(hall);
-  };
-  const sim::GeodesicField bare = field(0), widened = field(0.6);
+  const sim::GeodesicField bare = LocalisableMap("train")->ShapingFieldTo(hall);
+  const sim::GeodesicField widened = LocalisableMap("train", 0.6)->ShapingFieldTo(hall);
   EXPECT_TRUE(std::isfinite(bare.DistanceFrom(spot)));
   EXPECT_FALSE(std::isfinite(widened.DistanceFrom(spot)));
   EXPECT_FALSE(std::isfinite(widened.DistanceFrom(off_the_wall)));
   // The entry stays open: the way in from the gallery is barely longer.
   EXPECT_LT(widened.DistanceFrom(gallery), 1.05 * bare.DistanceFrom(gallery));
+}
+
+TEST(NavMap, TheShapingClearanceClosesAGapTheRobotOnlyJustFits) {
+  // A 10 x 10 m room split at x = 5 by a wall with a 0.5 m gap at its south end and a
+  // 1.2 m one at its north end: the robot's 0.21 m fits through both, but with 0.15 m of
+  // clearance beyond its radius only through the wide one.
+  const auto path = tests::TempPath("nav_map_gaps.textproto");
+  std::ofstream(path) << "name: \"gaps\"\nbounds { min { x: 0 y: 0 } max { x: 10 y: 10 } }\n"
+                         "walls { polyline { points { x: 1 y: 1 } points { x: 9 y: 1 } points { x: 9 y: 9 } "
+                         "points { x: 1 y: 9 } closed: true } }\n"
+                         "walls { segment { a { x: 5 y: 1.5 } b { x: 5 y: 7.8 } } }\n";
+  const auto way = [&](double clearance) {
+    proto::ExperimentConfig config = Config();
+    config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_GEODESIC);
+    config.mutable_env()->mutable_reward()->set_shaping_clearance_m(clearance);
+    std::string error;
+    const auto map = NavMap::Load(path, config, &error);
+    EXPECT_NE(map, nullptr) << error;
+    return map->ShapingFieldTo({6.0, 1.5}).DistanceFrom({4.0, 1.5});
+  };
+  EXPECT_LT(way(0), 3.0);
+  EXPECT_GT(way(0.15), 12.0);  // round by the north gap
+  EXPECT_LT(way(0.15), 16.0);
 }
 
 TEST(NavMap, TheLocalisableFieldKeepsALocalisableCorridorOpen) {

@@ -169,6 +169,8 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
   }
   reward.Check(o.reward().r_false_arrival() <= 0, "r_false_arrival", "must be <= 0",
                o.reward().r_false_arrival());
+  // More than this closes the shipped maps' 1.2 m doors.
+  reward.Closed("shaping_clearance_m", o.reward().shaping_clearance_m(), 0, 0.3);
   if (o.reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
     reward.Check(o.reward().localisable_max_std_m() > 0, "localisable_max_std_m",
                  "must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC", o.reward().localisable_max_std_m());

@@ -68,6 +68,16 @@ TEST(ConfigValidator, TheLocalisableGeodesicNeedsItsThreshold) {
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
 }
 
+TEST(ConfigValidator, TheShapingClearanceKeepsTheDoorsOpen) {
+  auto config = PaperConfig();
+  config.mutable_env()->mutable_reward()->set_shaping_clearance_m(0.5);
+  EXPECT_EQ(OnlyError(config), "env.reward.shaping_clearance_m: must be in [0, 0.3], got 0.5");
+  config.mutable_env()->mutable_reward()->set_shaping_clearance_m(-0.1);
+  EXPECT_EQ(OnlyError(config), "env.reward.shaping_clearance_m: must be in [0, 0.3], got -0.1");
+  config.mutable_env()->mutable_reward()->set_shaping_clearance_m(0.15);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+}
+
 TEST(ConfigValidator, RejectsPositiveRLost) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_r_lost(5);
