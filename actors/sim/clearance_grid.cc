@@ -22,11 +22,31 @@ ClearanceGrid::ClearanceGrid(const MapGeometry& geometry, double clearance, doub
   height_ = static_cast<int>(std::ceil((bounds.max().y() - bounds.min().y()) / cell_size));
   component_.assign(static_cast<size_t>(width_) * height_, -1);
 
+  // The cells within `clearance` of some wall: the test DistanceToNearestWall(c) <=
+  // clearance makes, taken one segment at a time over the cells near it, so the cost is
+  // the walls' area rather than every cell times every segment (a map load's largest
+  // part: the sampler's 5 cm grid on `train` has 200,000 cells and 300 segments).
+  std::vector<bool> near_wall(component_.size());
+  for (const WallSegment& s : geometry.segments()) {
+    const Eigen::Vector2d lo = s.a.cwiseMin(s.b).array() - clearance, hi = s.a.cwiseMax(s.b).array() + clearance;
+    // The cells round the box, one more on each side (the distance test decides), clamped
+    // to the grid before the cast so that a wall far outside it cannot overflow an int.
+    const auto cell = [&](double v, double origin, int offset, int size) {
+      return static_cast<int>(std::clamp(std::floor((v - origin) / cell_size) + offset, 0.0, size - 1.0));
+    };
+    const int x0 = cell(lo.x(), origin_.x(), -1, width_), x1 = cell(hi.x(), origin_.x(), 1, width_);
+    const int y0 = cell(lo.y(), origin_.y(), -1, height_), y1 = cell(hi.y(), origin_.y(), 1, height_);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const int i = y * width_ + x;
+        if (!near_wall[i] && PointSegmentDistance(Centre(i), s.a, s.b) <= clearance) near_wall[i] = true;
+      }
+    }
+  }
   std::vector<bool> free(component_.size());
   for (int i = 0; i < width_ * height_; ++i) {
     const Eigen::Vector2d c = Centre(i);
-    free[i] = geometry.InBounds(c) && !geometry.InsideSolid(c) &&
-              geometry.DistanceToNearestWall(c) > clearance && (blocked == nullptr || !blocked(c));
+    free[i] = !near_wall[i] && geometry.InBounds(c) && !geometry.InsideSolid(c) && (blocked == nullptr || !blocked(c));
   }
   int next = 0;
   for (int seed = 0; seed < width_ * height_; ++seed) {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
+#include "actors/sim/map_loader.h"
 #include "actors/sim/sim_test_maps.h"
 
 namespace lsnav::actors::sim {
@@ -15,6 +19,29 @@ TEST(ClearanceGrid, FreeSpaceKeepsClearanceFromWalls) {
   EXPECT_TRUE(grid.Free({-0.7, 2}));  // outside the room but inside the bounds: another component
   EXPECT_NE(grid.Component({-0.7, 2}), grid.Component({2, 2}));
   EXPECT_EQ(grid.Component({0.5, 0.5}), grid.Component({3.5, 3.5}));
+}
+
+// The grid finds the cells near walls segment by segment; each must be free exactly
+// when its centre is farther than the clearance from every wall, on every shipped map.
+TEST(ClearanceGrid, AgreesWithTheNearestWallDistanceOnEveryShippedMap) {
+  for (const std::string& name : ShippedMapNames()) {
+    proto::Map map;
+    std::string error;
+    ASSERT_TRUE(LoadMap(name, 0.105, &map, &error)) << error;
+    const MapGeometry geometry(map);
+    for (const auto& [clearance, cell] : {std::pair{0.105, 0.1}, std::pair{0.255, 0.1}}) {
+      const ClearanceGrid grid(geometry, clearance, cell);
+      int mismatches = 0, free = 0;
+      for (int i = 0; i < grid.width() * grid.height(); ++i) {
+        const Eigen::Vector2d c = grid.Centre(i);
+        const bool expected = geometry.InBounds(c) && !geometry.InsideSolid(c) && geometry.DistanceToNearestWall(c) > clearance;
+        mismatches += grid.FreeCell(i) != expected;
+        free += expected;
+      }
+      EXPECT_EQ(mismatches, 0) << name << " at " << clearance << " m, " << cell << " m cells";
+      EXPECT_GT(free, 100) << name;
+    }
+  }
 }
 
 TEST(ClearanceGrid, ShortestPathGoesAroundAWall) {
