@@ -38,8 +38,9 @@ std::string LoadError(const std::string& regions) {
   return NavMap::Load(path, Config(), &error) ? "" : error;
 }
 
-// A map loaded with the localisable field at this margin, kept for the other tests: its
-// field costs a scan per lattice point (seconds under the sanitizers).
+// A map loaded with the localisable field at this margin, kept for the other tests of a
+// direct `env_test` run (ctest runs each test in a process of its own): its field costs
+// a scan per lattice point (seconds under the sanitizers).
 std::shared_ptr<const NavMap> LocalisableMap(const std::string& map_name, double margin = 0) {
   static std::map<std::pair<std::string, double>, std::shared_ptr<const NavMap>> loaded;
   std::shared_ptr<const NavMap>& map = loaded[{map_name, margin}];
