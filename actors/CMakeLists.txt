@@ -76,5 +76,6 @@ target_link_libraries(lsnav-actor PRIVATE lsnav_actor lsnav_common)
 
 # Benchmarks, beside what they measure but outside the production libraries: only
 # `lsnav bench` links them.
-add_library(lsnav_actors_bench STATIC sim/sim_benchmark.cc slam/scanmatch_benchmark.cc env/env_benchmark.cc)
+add_library(lsnav_actors_bench STATIC sim/sim_benchmark.cc slam/scanmatch_benchmark.cc env/env_benchmark.cc
+  env/map_benchmark.cc)
 target_link_libraries(lsnav_actors_bench PUBLIC lsnav_env lsnav_slam lsnav_sim lsnav_common)

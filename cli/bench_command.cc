@@ -6,6 +6,7 @@
 #include <string>
 
 #include "actors/env/env_benchmark.h"
+#include "actors/env/map_benchmark.h"
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
 #include "cli/launch/system_benchmark.h"
@@ -81,6 +82,15 @@ void PrintEnv(const proto::EnvBenchmark& r) {
               r.both_models_env_steps_per_s(), r.speedup_over_both_models(), r.block_steps());
 }
 
+void PrintMap(const proto::MapBenchmark& r) {
+  std::printf("map %s, %d wall segments, start sampler grid of %d cells, medians of %d loads, one core\n",
+              r.map().c_str(), r.num_walls(), r.grid_cells(), r.loads());
+  std::printf("  NavMap load                 %8.1f ms\n", r.load_ms());
+  std::printf("  start sampler grid          %8.1f ms\n", r.sampler_grid_ms());
+  std::printf("  same cells, per-cell rule   %8.1f ms  (x%.1f the grid; %d cells differ)\n", r.per_cell_rule_ms(),
+              r.per_cell_rule_over_grid(), r.cells_differing());
+}
+
 void PrintLearner(const proto::LearnerBenchmark& r) {
   std::printf("batch %d x %d steps (%d burn-in), %d torch thread(s), medians of %d updates\n", r.batch_size(),
               r.sequence_length(), r.burn_in(), r.torch_threads(), r.updates());
@@ -129,6 +139,9 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
                                           "scans timed", 5000, actors::slam::RunScanMatchBenchmark, PrintScanMatch);
   AddBenchmark<proto::EnvBenchmark>(bench, exit_code, "env", "full environment steps: physics, scans, matching, reward",
                                     "--steps", "env steps timed", 20000, actors::env::RunEnvBenchmark, PrintEnv);
+  AddBenchmark<proto::MapBenchmark>(bench, exit_code, "map",
+                                    "map loading, and the start sampler's grid against the per-cell rule", "--loads",
+                                    "loads timed", 10, actors::env::RunMapBenchmark, PrintMap);
   AddBenchmark<proto::LearnerBenchmark>(
       bench, exit_code, "learner", "learner updates and batch-1 inference", "--updates", "updates timed", 50,
       [](const proto::ExperimentConfig& config, int updates, proto::LearnerBenchmark* r, std::string*) {

@@ -7,7 +7,7 @@ set(lsnav_bins
   LSNAV_ACTOR_BIN="$<TARGET_FILE:lsnav-actor>"
   LSNAV_LEARNER_BIN="$<TARGET_FILE:lsnav-learner>")
 
-lsnav_add_test(cli_test SOURCES cli_test.cc eval_test.cc health_test.cc locdemo_test.cc render_test.cc results_test.cc
+lsnav_add_test(cli_test SOURCES bench_test.cc cli_test.cc eval_test.cc health_test.cc locdemo_test.cc render_test.cc results_test.cc
           rollout_test.cc train_test.cc
   LIBS lsnav_sim lsnav_test_process)
 target_compile_definitions(cli_test PRIVATE ${lsnav_bins})

@@ -3,7 +3,6 @@
 namespace lsnav::actors::sim {
 namespace {
 
-constexpr double kCellSize = 0.05;  // metres
 constexpr int kMaxDraws = 1000;
 
 }  // namespace

@@ -18,6 +18,8 @@ namespace lsnav::actors::sim {
 // given generator state; the grid is built once, so sampling is cheap.
 class PoseSampler {
  public:
+  static constexpr double kCellSize = 0.05;  // metres: the grid starts and goals are drawn from
+
   PoseSampler(const proto::SamplerOptions& options, double robot_radius_m,
               const MapGeometry& geometry);
 
