@@ -1,5 +1,6 @@
 #include "actors/env/map_benchmark.h"
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -37,7 +38,7 @@ bool RunMapBenchmark(const proto::ExperimentConfig& config, int loads, proto::Ma
   const double clearance = config.robot().radius_m() + config.env().sampler().clearance_margin_m();
   const double cell = sim::PoseSampler::kCellSize;
   std::vector<double> load_ms, grid_ms, rule_ms, ratios;
-  int differing = 0;
+  int differing = 0, cells = 0;
   for (int i = 0; i < loads; ++i) {
     auto start = Clock::now();
     map = NavMap::Load(config.simulator().map(), config, error);
@@ -48,15 +49,15 @@ bool RunMapBenchmark(const proto::ExperimentConfig& config, int loads, proto::Ma
     const sim::ClearanceGrid grid(map->geometry(), clearance, cell);
     grid_ms.push_back(MillisSince(start));
     start = Clock::now();
-    differing = CellsDifferingFromTheRule(map->geometry(), grid, clearance);
+    differing = std::max(differing, CellsDifferingFromTheRule(map->geometry(), grid, clearance));
     rule_ms.push_back(MillisSince(start));
     ratios.push_back(rule_ms.back() / grid_ms.back());
+    cells = grid.width() * grid.height();
   }
-  const sim::ClearanceGrid grid(map->geometry(), clearance, cell);
   result->set_map(map->map().name());
   result->set_loads(loads);
   result->set_num_walls(static_cast<int>(map->geometry().segments().size()));
-  result->set_grid_cells(grid.width() * grid.height());
+  result->set_grid_cells(cells);
   result->set_load_ms(common::Median(load_ms));
   result->set_sampler_grid_ms(common::Median(grid_ms));
   result->set_per_cell_rule_ms(common::Median(rule_ms));
