@@ -26,13 +26,18 @@ proto::Outcome Judge(const StepEvents& e) {
   return proto::OUTCOME_UNSPECIFIED;
 }
 
-double Reward(proto::Outcome outcome, double progress, const proto::RewardOptions& reward) {
+double Reward(proto::Outcome outcome, double progress, double clearance, const proto::RewardOptions& reward) {
   switch (outcome) {
     case proto::LOST: return reward.r_lost();
     case proto::COLLISION: return reward.r_collision();
     case proto::SUCCESS: return reward.r_goal();
     case proto::FALSE_ARRIVAL: return reward.r_false_arrival();
-    default: return reward.distance_rate() * progress;  // running, or TIMEOUT
+    default: {  // running, or TIMEOUT
+      const double shaping = reward.distance_rate() * progress;
+      if (reward.near_wall_clearance_m() <= 0) return shaping;
+      const double nearness = std::clamp(1 - clearance / reward.near_wall_clearance_m(), 0.0, 1.0);
+      return shaping + reward.near_wall_penalty() * nearness;
+    }
   }
 }
 
@@ -181,7 +186,11 @@ const EnvStep& NavEnv::Step(int action) {
   events.really_there = GoalDistance(truth, goal_) < env.goal_tolerance() + env.false_arrival_margin_m();
   events.out_of_steps = record_.steps() >= env.max_steps();
   const proto::Outcome outcome = Judge(events);
-  step_.reward = Reward(outcome, last_distance_ - shaping_distance, env.reward());
+  // The nearest wall costs a pass over every segment: only when the penalty is on.
+  const double clearance = env.reward().near_wall_clearance_m() > 0
+                               ? map_->geometry().DistanceToNearestWall(truth.position()) - config_.robot().radius_m()
+                               : std::numeric_limits<double>::infinity();
+  step_.reward = Reward(outcome, last_distance_ - shaping_distance, clearance, env.reward());
   if (outcome != proto::OUTCOME_UNSPECIFIED) Finish(outcome);
   last_distance_ = shaping_distance;
   record_.set_episode_return(record_.episode_return() + step_.reward);

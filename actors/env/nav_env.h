@@ -40,8 +40,9 @@ struct StepEvents {
 // the episode goes on (OUTCOME_UNSPECIFIED).
 proto::Outcome Judge(const StepEvents& events);
 
-// The reward of a step with this outcome; `progress` is d_{t-1} - d_t in metres.
-double Reward(proto::Outcome outcome, double progress, const proto::RewardOptions& reward);
+// The reward of a step with this outcome; `progress` is d_{t-1} - d_t in metres and
+// `clearance` the metres between the robot's edge and the nearest wall.
+double Reward(proto::Outcome outcome, double progress, double clearance, const proto::RewardOptions& reward);
 
 // The task the agent learns: point-goal navigation with the pose from the scan matcher.
 //
@@ -59,7 +60,8 @@ double Reward(proto::Outcome outcome, double progress, const proto::RewardOption
 //      the estimated straight-line one the agent observes (the paper), or the true
 //      shortest path (TRUE_GEODESIC), or that path kept out of UNSAFE regions
 //      (TRUE_SAFE_GEODESIC); TIMEOUT after max_steps ends the episode with that
-//      reward.
+//      reward. Within near_wall_clearance_m of a wall, near_wall_penalty scaled by how
+//      near is added.
 // Not thread-safe; one per actor thread.
 class NavEnv {
  public:

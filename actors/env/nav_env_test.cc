@@ -182,12 +182,50 @@ TEST(Judge, ChecksEquationEightInOrder) {
 
 TEST(Judge, RewardsFollowTheOutcome) {
   const auto reward = Config().env().reward();
-  EXPECT_EQ(Reward(proto::LOST, 0.02, reward), reward.r_lost());
-  EXPECT_EQ(Reward(proto::COLLISION, 0.02, reward), reward.r_collision());
-  EXPECT_EQ(Reward(proto::SUCCESS, 0.02, reward), reward.r_goal());
-  EXPECT_EQ(Reward(proto::FALSE_ARRIVAL, 0.02, reward), reward.r_false_arrival());
-  EXPECT_EQ(Reward(proto::TIMEOUT, 0.02, reward), reward.distance_rate() * 0.02);
-  EXPECT_EQ(Reward(proto::OUTCOME_UNSPECIFIED, -0.01, reward), reward.distance_rate() * -0.01);
+  EXPECT_EQ(Reward(proto::LOST, 0.02, 0, reward), reward.r_lost());
+  EXPECT_EQ(Reward(proto::COLLISION, 0.02, 0, reward), reward.r_collision());
+  EXPECT_EQ(Reward(proto::SUCCESS, 0.02, 0, reward), reward.r_goal());
+  EXPECT_EQ(Reward(proto::FALSE_ARRIVAL, 0.02, 0, reward), reward.r_false_arrival());
+  // The shipped config has no near-wall penalty: a step touching a wall pays its progress.
+  EXPECT_EQ(Reward(proto::TIMEOUT, 0.02, 0, reward), reward.distance_rate() * 0.02);
+  EXPECT_EQ(Reward(proto::OUTCOME_UNSPECIFIED, -0.01, 0, reward), reward.distance_rate() * -0.01);
+}
+
+TEST(Judge, TheNearWallPenaltyRampsFromContactToItsClearanceOnRunningStepsOnly) {
+  auto reward = Config({"env.reward.near_wall_penalty=-2", "env.reward.near_wall_clearance_m=0.2"}).env().reward();
+  const double shaping = reward.distance_rate() * 0.03;
+  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0, reward), shaping - 2);
+  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0.05, reward), shaping - 1.5);
+  EXPECT_DOUBLE_EQ(Reward(proto::TIMEOUT, 0.03, 0.15, reward), shaping - 0.5);
+  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0.2, reward), shaping);
+  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 3, reward), shaping);
+  // Terminal rewards stay eq. 8's alone.
+  EXPECT_EQ(Reward(proto::COLLISION, 0.03, 0, reward), reward.r_collision());
+  EXPECT_EQ(Reward(proto::SUCCESS, 0.03, 0, reward), reward.r_goal());
+}
+
+TEST(NavEnv, DrivingAlongAWallPaysTheNearWallPenaltyForTheTrueClearance) {
+  const auto config = Config({"env.reward.shaping=ESTIMATED_STRAIGHT_LINE", "env.reward.near_wall_penalty=-1",
+                              "env.reward.near_wall_clearance_m=0.15"});
+  const double radius = config.robot().radius_m();
+  NavEnv env(config, Box(config), 1);
+  for (const double clearance : {0.05, 0.1, 0.5}) {
+    // Along the south wall (y = 0), its edge `clearance` off it; the goal straight ahead.
+    env.ResetTo({1.0, radius + clearance, 0.0}, {5.0, radius + clearance}, "");
+    double previous = GoalDistance(env.Step(kStraight).estimate, env.goal());
+    for (int i = 0; i < 10; ++i) {
+      const EnvStep& step = env.Step(kStraight);
+      ASSERT_FALSE(step.done) << clearance;
+      const double distance = GoalDistance(step.estimate, env.goal());
+      const double wall = step.truth.y - radius;
+      EXPECT_NEAR(wall, clearance, 0.01);
+      EXPECT_NEAR(step.reward,
+                  config.env().reward().distance_rate() * (previous - distance) - std::max(0.0, 1 - wall / 0.15),
+                  1e-9)
+          << clearance;
+      previous = distance;
+    }
+  }
 }
 
 TEST(NavEnv, ArrivalIsSuccessWithGoalReward) {

@@ -171,6 +171,14 @@ void ValidateEnv(const proto::ExperimentConfig& c, const Rules& r) {
                o.reward().r_false_arrival());
   // More than this closes the shipped maps' 1.2 m doors.
   reward.Closed("shaping_clearance_m", o.reward().shaping_clearance_m(), 0, 0.3);
+  reward.Check(o.reward().near_wall_penalty() <= 0, "near_wall_penalty", "must be <= 0",
+               o.reward().near_wall_penalty());
+  // Below half a 1.2 m door less the robot's radius (0.495 m): a door's middle stays free of it.
+  reward.Closed("near_wall_clearance_m", o.reward().near_wall_clearance_m(), 0, 0.45);
+  if (o.reward().near_wall_penalty() < 0) {
+    reward.Check(o.reward().near_wall_clearance_m() > 0, "near_wall_clearance_m",
+                 "must be > 0 with a near_wall_penalty", o.reward().near_wall_clearance_m());
+  }
   if (o.reward().shaping() == proto::TRUE_LOCALISABLE_GEODESIC) {
     reward.Check(o.reward().localisable_max_std_m() > 0, "localisable_max_std_m",
                  "must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC", o.reward().localisable_max_std_m());

@@ -78,6 +78,19 @@ TEST(ConfigValidator, TheShapingClearanceKeepsTheDoorsOpen) {
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
 }
 
+TEST(ConfigValidator, TheNearWallPenaltyIsACostWithinAClearanceThatLeavesDoorsMiddlesFree) {
+  auto config = PaperConfig();
+  auto* reward = config.mutable_env()->mutable_reward();
+  reward->set_near_wall_penalty(0.5);
+  EXPECT_EQ(OnlyError(config), "env.reward.near_wall_penalty: must be <= 0, got 0.5");
+  reward->set_near_wall_penalty(-1);
+  EXPECT_EQ(OnlyError(config), "env.reward.near_wall_clearance_m: must be > 0 with a near_wall_penalty, got 0");
+  reward->set_near_wall_clearance_m(0.6);
+  EXPECT_EQ(OnlyError(config), "env.reward.near_wall_clearance_m: must be in [0, 0.45], got 0.6");
+  reward->set_near_wall_clearance_m(0.15);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+}
+
 TEST(ConfigValidator, RejectsPositiveRLost) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_r_lost(5);
