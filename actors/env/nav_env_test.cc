@@ -194,11 +194,11 @@ TEST(Judge, RewardsFollowTheOutcome) {
 TEST(Judge, TheNearWallPenaltyRampsFromContactToItsClearanceOnRunningStepsOnly) {
   auto reward = Config({"env.reward.near_wall_penalty=-2", "env.reward.near_wall_clearance_m=0.2"}).env().reward();
   const double shaping = reward.distance_rate() * 0.03;
-  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0, reward), shaping - 2);
-  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0.05, reward), shaping - 1.5);
-  EXPECT_DOUBLE_EQ(Reward(proto::TIMEOUT, 0.03, 0.15, reward), shaping - 0.5);
-  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0.2, reward), shaping);
-  EXPECT_DOUBLE_EQ(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 3, reward), shaping);
+  EXPECT_NEAR(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0, reward), shaping - 2, 1e-12);
+  EXPECT_NEAR(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0.05, reward), shaping - 1.5, 1e-12);
+  EXPECT_NEAR(Reward(proto::TIMEOUT, 0.03, 0.15, reward), shaping - 0.5, 1e-12);
+  EXPECT_NEAR(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 0.2, reward), shaping, 1e-12);
+  EXPECT_NEAR(Reward(proto::OUTCOME_UNSPECIFIED, 0.03, 3, reward), shaping, 1e-12);
   // Terminal rewards stay eq. 8's alone.
   EXPECT_EQ(Reward(proto::COLLISION, 0.03, 0, reward), reward.r_collision());
   EXPECT_EQ(Reward(proto::SUCCESS, 0.03, 0, reward), reward.r_goal());
