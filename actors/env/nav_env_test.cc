@@ -208,6 +208,7 @@ TEST(NavEnv, DrivingAlongAWallPaysTheNearWallPenaltyForTheTrueClearance) {
   const auto config = Config({"env.reward.shaping=ESTIMATED_STRAIGHT_LINE", "env.reward.near_wall_penalty=-1",
                               "env.reward.near_wall_clearance_m=0.15"});
   const double radius = config.robot().radius_m();
+  const auto& reward = config.env().reward();
   NavEnv env(config, Box(config), 1);
   for (const double clearance : {0.05, 0.1, 0.5}) {
     // Along the south wall (y = 0), its edge `clearance` off it; the goal straight ahead.
@@ -219,8 +220,8 @@ TEST(NavEnv, DrivingAlongAWallPaysTheNearWallPenaltyForTheTrueClearance) {
       const double distance = GoalDistance(step.estimate, env.goal());
       const double wall = step.truth.y - radius;
       EXPECT_NEAR(wall, clearance, 0.01);
-      EXPECT_NEAR(step.reward,
-                  config.env().reward().distance_rate() * (previous - distance) - std::max(0.0, 1 - wall / 0.15),
+      const double nearness = std::max(0.0, 1 - wall / reward.near_wall_clearance_m());
+      EXPECT_NEAR(step.reward, reward.distance_rate() * (previous - distance) + reward.near_wall_penalty() * nearness,
                   1e-9)
           << clearance;
       previous = distance;
