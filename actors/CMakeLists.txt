@@ -36,6 +36,7 @@ lsnav_add_test(slam_test
   SOURCES slam/occupancy_grid_test.cc slam/point_to_line_test.cc slam/pose_covariance_test.cc
           slam/scan_matcher_test.cc slam/lost_detector_test.cc slam/drift_label_test.cc
           slam/detection_metrics_test.cc slam/degenerate_remap_test.cc slam/scan_localisability_test.cc
+          slam/localiser_test.cc
   LIBS lsnav_slam LABELS sanitize)
 
 # The navigation task: eq. 8 rewards, outcomes, observations from the estimated pose.

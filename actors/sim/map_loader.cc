@@ -98,7 +98,7 @@ std::string ValidateWall(const proto::Wall& wall, int index, const proto::Rectan
 
 std::string ValidateMap(const proto::Map& map, double robot_radius_m) {
   // Non-finite numbers first: every rule below compares numbers, and NaN passes them all.
-  const std::vector<std::string> insane = common::NonFiniteOrOversizedFields(map, kMaxName);
+  const std::vector<std::string> insane = common::MalformedFields(map, kMaxName);
   if (!insane.empty()) return insane.front();
   if (map.name().empty()) return "name: must not be empty";
   if (!RectangleValid(map.bounds())) return "bounds: must have positive width and height";

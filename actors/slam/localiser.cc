@@ -15,6 +15,8 @@ Localiser::Localiser(const proto::LocalisationOptions& options, const proto::Lid
       instruments_(instruments),
       needs_point_to_line_(options.covariance_model() == proto::POINT_TO_LINE ||
                            options.unobserved_direction_std_m() > 0 || instruments.both_covariance_models),
+      needs_odometry_(options.odometry_prior() ||
+                      options.lost_detector().process_noise_source() == proto::WHEEL_ODOMETRY),
       matcher_(options.scan_matcher()),
       detector_(options.lost_detector(), options.sigma_m()),
       rng_(seed),
@@ -35,25 +37,27 @@ LocalisationEstimate Localiser::Reset(const common::Pose2& spawn, const std::vec
   detector_.Reset(spawn);
   const MatchResult match = matcher_.Match(points_, spawn);
   if (needs_point_to_line_) LinearisePointToLine(match.pose);
-  return Estimate(match, spawn);
+  return Estimate(match, spawn, {});
 }
 
-common::Pose2 Localiser::Guess(const common::Pose2& true_pose) {
-  if (!options_.odometry_prior()) return estimate_;
-  // Wheel odometry: the true motion since the last scan, in the robot frame, with noise
-  // proportional to it, composed onto the last estimate.
+Localiser::OdometryReading Localiser::ReadOdometry(const common::Pose2& true_pose) {
   const double c = std::cos(last_true_pose_.theta), s = std::sin(last_true_pose_.theta);
   const Eigen::Vector2d world_delta = true_pose.position() - last_true_pose_.position();
-  Eigen::Vector2d body_delta(c * world_delta.x() + s * world_delta.y(),
-                             -s * world_delta.x() + c * world_delta.y());
-  double turn = common::NormalizeAngle(true_pose.theta - last_true_pose_.theta);
+  OdometryReading reading{{c * world_delta.x() + s * world_delta.y(), -s * world_delta.x() + c * world_delta.y()},
+                          common::NormalizeAngle(true_pose.theta - last_true_pose_.theta)};
   std::normal_distribution<double> unit(0.0, 1.0);
-  body_delta *= 1 + options_.odometry().distance_noise_fraction() * unit(rng_);
-  turn *= 1 + options_.odometry().angle_noise_fraction() * unit(rng_);
+  reading.body_delta *= 1 + options_.odometry().distance_noise_fraction() * unit(rng_);
+  reading.turn *= 1 + options_.odometry().angle_noise_fraction() * unit(rng_);
+  return reading;
+}
+
+common::Pose2 Localiser::Guess(const std::optional<OdometryReading>& odometry) const {
+  if (!options_.odometry_prior()) return estimate_;
+  // The odometry's motion composed onto the last estimate.
   const double ce = std::cos(estimate_.theta), se = std::sin(estimate_.theta);
-  return {estimate_.x + ce * body_delta.x() - se * body_delta.y(),
-          estimate_.y + se * body_delta.x() + ce * body_delta.y(),
-          common::NormalizeAngle(estimate_.theta + turn)};
+  return {estimate_.x + ce * odometry->body_delta.x() - se * odometry->body_delta.y(),
+          estimate_.y + se * odometry->body_delta.x() + ce * odometry->body_delta.y(),
+          common::NormalizeAngle(estimate_.theta + odometry->turn)};
 }
 
 LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const common::Pose2& true_pose) {
@@ -64,7 +68,9 @@ LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const com
   };
   const auto t0 = now();
   ExtractPoints(scan);
-  const common::Pose2 guess = Guess(true_pose);
+  std::optional<OdometryReading> odometry;
+  if (needs_odometry_) odometry = ReadOdometry(true_pose);
+  const common::Pose2 guess = Guess(odometry);
   MatchResult match = matcher_.Match(points_, guess);
   const auto t1 = now();
   if (needs_point_to_line_) {
@@ -74,7 +80,9 @@ LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const com
   }
   estimate_ = match.pose;
   last_true_pose_ = true_pose;
-  const LocalisationEstimate estimate = Estimate(match, true_pose);
+  const OdometryStep step =
+      odometry ? OdometryStep{odometry->body_delta.norm(), std::abs(odometry->turn)} : OdometryStep{};
+  const LocalisationEstimate estimate = Estimate(match, true_pose, step);
   const auto t2 = now();
   map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);
   const auto t3 = now();
@@ -87,7 +95,8 @@ void Localiser::LinearisePointToLine(const common::Pose2& pose) {
   point_to_line_hessian_ = PointToLineHessian(scan_points_, normals, pose);
 }
 
-LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose) {
+LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common::Pose2& true_pose,
+                                         const OdometryStep& odometry) {
   const double sigma = options_.sigma_m();
   LocalisationEstimate estimate;
   estimate.pose = options_.pose_source() == proto::GROUND_TRUTH ? true_pose : match.pose;
@@ -103,7 +112,7 @@ LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common:
     estimate.covariance = CovarianceFromHessian(use_map_gradient ? match.map_gradient_hessian : point_to_line_hessian_,
                                                 sigma);
   }
-  detector_.Update(estimate.covariance, match.pose);
+  detector_.Update(estimate.covariance, match.pose, odometry);
   estimate.health_signal = detector_.signal();
   estimate.health_score = detector_.score();
   estimate.lost = detector_.lost();

@@ -57,8 +57,9 @@ class Localiser {
   // A new episode: a fresh map at the spawn pose (the robot knows where it starts).
   LocalisationEstimate Reset(const common::Pose2& spawn, const std::vector<float>& scan);
 
-  // The next raw scan. `true_pose` is read only to simulate wheel odometry (odometry_prior)
-  // and by the GROUND_TRUTH source; the matcher never sees it.
+  // The next raw scan. `true_pose` is read only to simulate wheel odometry (for
+  // odometry_prior and the detector's WHEEL_ODOMETRY process noise) and by the
+  // GROUND_TRUTH source; the matcher never sees it.
   LocalisationEstimate Update(const std::vector<float>& scan, const common::Pose2& true_pose);
 
   const ScanMatcher& matcher() const { return matcher_; }
@@ -73,13 +74,22 @@ class Localiser {
   // The point-to-line Hessian of the current scan at `pose`; a translation leaves it
   // unchanged, so the remapped pose shares it.
   void LinearisePointToLine(const common::Pose2& pose);
-  LocalisationEstimate Estimate(const MatchResult& match, const common::Pose2& true_pose);
-  common::Pose2 Guess(const common::Pose2& true_pose);
+  LocalisationEstimate Estimate(const MatchResult& match, const common::Pose2& true_pose,
+                                const OdometryStep& odometry);
+  // Wheel odometry since the last scan, in the robot frame of the last scan: the true
+  // motion with noise proportional to it.
+  struct OdometryReading {
+    Eigen::Vector2d body_delta;
+    double turn;
+  };
+  OdometryReading ReadOdometry(const common::Pose2& true_pose);
+  common::Pose2 Guess(const std::optional<OdometryReading>& odometry) const;
 
   const proto::LocalisationOptions options_;
   const proto::LidarOptions lidar_;
   const LocaliserInstruments instruments_;
   const bool needs_point_to_line_;  // for the covariance, the remapping or a comparison
+  const bool needs_odometry_;       // for the prior or the detector's process noise
   ScanMatcher matcher_;
   LostDetector detector_;
   std::mt19937_64 rng_;

@@ -55,10 +55,13 @@ double LostDetector::ScanSignal(const PoseCovariance& scan) {
   }
 }
 
-void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estimate) {
+void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estimate, const OdometryStep& odometry) {
   if (options_.signal() == proto::FILTERED_WORST_STD) {
-    const double moved = (estimate.position() - last_estimate_.position()).norm();
-    const double turned = std::abs(common::NormalizeAngle(estimate.theta - last_estimate_.theta));
+    const bool by_odometry = options_.process_noise_source() == proto::WHEEL_ODOMETRY;
+    const double moved =
+        by_odometry ? odometry.distance_m : (estimate.position() - last_estimate_.position()).norm();
+    const double turned =
+        by_odometry ? odometry.turn_rad : std::abs(common::NormalizeAngle(estimate.theta - last_estimate_.theta));
     const double floor = options_.process_noise_floor();
     filter_covariance_.diagonal() += Eigen::Vector3d(options_.process_noise_m2_per_m() * moved + floor,
                                                      options_.process_noise_m2_per_m() * moved + floor,

@@ -10,6 +10,12 @@
 
 namespace lsnav::actors::slam {
 
+// How far the robot went between two scans, by wheel odometry.
+struct OdometryStep {
+  double distance_m = 0;
+  double turn_rad = 0;  // absolute
+};
+
 // The one place that decides LOST (eq. 8's det C >= th, generalised). It turns each
 // scan's matching Hessian into the configured localisation-health signal, keeps the
 // state that signal needs (the information filter, the persistence window), and says
@@ -23,9 +29,10 @@ class LostDetector {
   // A new episode: the robot knows its spawn pose.
   void Reset(const common::Pose2& spawn);
   // One scan: the covariance of its matching Hessian (the Localiser has already
-  // decomposed it) and the pose the matcher estimated (the filter's process noise
-  // follows the estimate's own motion, never the truth).
-  void Update(const PoseCovariance& scan, const common::Pose2& estimate);
+  // decomposed it), the pose the matcher estimated and the wheel odometry since the last
+  // scan. The filter's process noise follows the configured process_noise_source, one of
+  // the two; never the truth.
+  void Update(const PoseCovariance& scan, const common::Pose2& estimate, const OdometryStep& odometry = {});
 
   // The configured signal of the last scan, before persistence, in its own unit.
   double signal() const { return signal_; }

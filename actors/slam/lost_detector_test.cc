@@ -105,6 +105,44 @@ TEST(LostDetector, TheFilterFollowsTheEstimatesMotionNotTime) {
   EXPECT_FALSE(filter.lost());
 }
 
+TEST(LostDetector, WithWheelOdometryTheFilterGrowsAlongACorridorWhereTheEstimateFreezes) {
+  // Solution remapping holds the estimate still along a corridor while the wheels turn:
+  // the estimate's own motion then says nothing happened, the odometry says 2 cm a scan.
+  proto::LostDetectorOptions by_odometry = Options(proto::FILTERED_WORST_STD, 0.01);
+  by_odometry.set_process_noise_source(proto::WHEEL_ODOMETRY);
+  LostDetector odometry_filter(by_odometry, kSigma);
+  LostDetector estimate_filter(Options(proto::FILTERED_WORST_STD, 0.01), kSigma);
+  odometry_filter.Reset({});
+  estimate_filter.Reset({});
+  const common::Pose2 frozen;
+  int scans = 0;
+  while (!odometry_filter.lost() && scans < 100) {
+    odometry_filter.Update(Scan(CorridorHessian()), frozen, {0.02, 0.0});
+    estimate_filter.Update(Scan(CorridorHessian()), frozen, {0.02, 0.0});
+    ++scans;
+  }
+  // 1e-3 m^2 per odometry metre: std 1 cm after 0.1 m = 5 scans, as with a moving estimate.
+  EXPECT_GE(scans, 4);
+  EXPECT_LE(scans, 6);
+  EXPECT_FALSE(estimate_filter.lost());
+  EXPECT_LT(estimate_filter.signal(), 0.002);
+}
+
+TEST(LostDetector, WithWheelOdometryTheEstimatesOwnJumpsAddNoProcessNoise) {
+  proto::LostDetectorOptions by_odometry = Options(proto::FILTERED_WORST_STD, 0.01);
+  by_odometry.set_process_noise_source(proto::WHEEL_ODOMETRY);
+  LostDetector filter(by_odometry, kSigma);
+  filter.Reset({});
+  // The estimate jumps 1 m a scan while the wheels stand: only the floor accumulates.
+  common::Pose2 jumping;
+  for (int i = 0; i < 100; ++i) {
+    jumping.x += 1.0;
+    filter.Update(Scan(CorridorHessian()), jumping, {});
+  }
+  EXPECT_LT(filter.signal(), 0.004);
+  EXPECT_FALSE(filter.lost());
+}
+
 TEST(LostDetector, ANonFiniteHessianGivesAHugeFiniteSignal) {
   LostDetector detector(Options(proto::WORST_STD, 0.01), kSigma);
   Eigen::Matrix3d nan = Eigen::Matrix3d::Constant(std::nan(""));

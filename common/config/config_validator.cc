@@ -354,7 +354,7 @@ std::vector<std::string> ValidateExperimentConfig(const proto::ExperimentConfig&
   std::vector<std::string> errors;
   const Rules root(&errors, "");
   // Non-finite numbers and oversized strings anywhere, before any rule reads them.
-  for (const std::string& problem : NonFiniteOrOversizedFields(config, kMaxConfigString)) errors.push_back(problem);
+  for (const std::string& problem : MalformedFields(config, kMaxConfigString)) errors.push_back(problem);
   const std::string& id = config.experiment_id();
   if (id.empty() || id.size() > 64 || !AllOf(id, "_-")) {
     root.Fail("experiment_id", "must be 1-64 letters, digits, '_' or '-', got " + QuotedValue(id));

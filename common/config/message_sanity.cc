@@ -37,6 +37,21 @@ void Walk(const pb::Message& message, const std::string& prefix, size_t max_stri
           }
           break;
         }
+        case pb::FieldDescriptor::CPPTYPE_ENUM: {
+          // proto3 enums are open: the text format takes any number, and a switch on it
+          // would fall to its default.
+          is_number = false;
+          const int value = f->is_repeated() ? reflection->GetRepeatedEnumValue(message, f, i)
+                                             : reflection->GetEnumValue(message, f);
+          if (f->enum_type()->FindValueByNumber(value) == nullptr) {
+            std::string known;
+            for (int k = 0; k < f->enum_type()->value_count(); ++k) {
+              known += (k == 0 ? "" : ", ") + f->enum_type()->value(k)->name();
+            }
+            out->push_back(fmt::format("{}: must be one of {}, got {}", path, known, value));
+          }
+          break;
+        }
         case pb::FieldDescriptor::CPPTYPE_MESSAGE:
           is_number = false;
           Walk(f->is_repeated() ? reflection->GetRepeatedMessage(message, f, i) : reflection->GetMessage(message, f),
@@ -52,7 +67,7 @@ void Walk(const pb::Message& message, const std::string& prefix, size_t max_stri
 
 }  // namespace
 
-std::vector<std::string> NonFiniteOrOversizedFields(const pb::Message& message, size_t max_string) {
+std::vector<std::string> MalformedFields(const pb::Message& message, size_t max_string) {
   std::vector<std::string> out;
   Walk(message, "", max_string, &out);
   return out;

@@ -11,10 +11,11 @@ namespace lsnav::common {
 // Strings a config may hold (paths, host names, ids): longer is a mistake or an attack.
 inline constexpr size_t kMaxConfigString = 1024;
 
-// Every float or double anywhere in `message` that is NaN or infinite, and every string
-// longer than `max_string` characters, as "field.path: ..." (one per field). A rule like
-// "must be > 0" does not catch +inf, and no rule at all looks at some fields.
-std::vector<std::string> NonFiniteOrOversizedFields(const google::protobuf::Message& message, size_t max_string);
+// Every float or double anywhere in `message` that is NaN or infinite, every enum
+// holding a number its type does not name, and every string longer than `max_string`
+// characters, as "field.path: ..." (one per field). A rule like "must be > 0" does not
+// catch +inf, and no rule at all looks at some fields.
+std::vector<std::string> MalformedFields(const google::protobuf::Message& message, size_t max_string);
 
 // 'value' for a message, cut to its first 64 characters (and its length said) and with
 // control characters shown as '?', so that an error stays one short line.

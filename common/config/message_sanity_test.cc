@@ -17,11 +17,34 @@ TEST(MessageSanity, FindsNonFiniteNumbersAndLongStringsAnywhere) {
   config.mutable_env()->mutable_actions()->add_angular_velocities(0.5);
   config.mutable_env()->mutable_actions()->add_angular_velocities(std::nan(""));
   config.mutable_transport()->set_discovery_server(std::string(30000, 'a'));
-  const std::vector<std::string> problems = NonFiniteOrOversizedFields(config, kMaxConfigString);
+  const std::vector<std::string> problems = MalformedFields(config, kMaxConfigString);
   ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0], "env.reward.distance_rate: must be finite, got inf");
   EXPECT_EQ(problems[1], "env.actions.angular_velocities[1]: must be finite, got nan");
   EXPECT_EQ(problems[2], "transport.discovery_server: must be at most 1024 characters, got 30000");
+}
+
+TEST(MessageSanity, AnEnumNumberItsTypeDoesNotNameIsFoundByFieldWithTheNamesItMayTake) {
+  proto::ExperimentConfig config;
+  config.mutable_localisation()->mutable_lost_detector()->set_signal(static_cast<proto::HealthSignal>(9));
+  config.mutable_localisation()->set_covariance_model(proto::POINT_TO_LINE);
+  const std::vector<std::string> problems = MalformedFields(config, kMaxConfigString);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0],
+            "localisation.lost_detector.signal: must be one of HEALTH_SIGNAL_UNSPECIFIED, DET_C, WORST_STD, "
+            "FILTERED_WORST_STD, got 9");
+}
+
+TEST(MessageSanity, AnUnnamedEnumNumberInAConfigFileIsRejectedInOneLine) {
+  proto::ExperimentConfig config;
+  std::string error;
+  EXPECT_FALSE(LoadExperimentConfig(kDefaultConfigPath, {"localisation.lost_detector.process_noise_source=7"},
+                                    &config, &error));
+  EXPECT_NE(error.find("localisation.lost_detector.process_noise_source: must be one of ESTIMATED_MOTION, "
+                       "WHEEL_ODOMETRY, got 7"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
 }
 
 TEST(MessageSanity, QuotedValuesAndJoinedProblemsStayOneShortLine) {
