@@ -51,7 +51,7 @@ add_library(lsnav_env STATIC
   env/rollout.cc)
 target_link_libraries(lsnav_env PUBLIC lsnav_slam lsnav_sim lsnav_common)
 
-lsnav_add_test(env_test SOURCES env/nav_env_test.cc env/nav_map_test.cc LIBS lsnav_env LABELS sanitize)
+lsnav_add_test(env_test SOURCES env/nav_env_test.cc env/nav_map_test.cc env/health_drive_test.cc LIBS lsnav_env LABELS sanitize)
 
 # The actor side of training: the Eigen policy stepping environments into sequences.
 add_library(lsnav_actor STATIC

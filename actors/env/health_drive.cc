@@ -42,7 +42,7 @@ class Recorder {
     for (size_t c = 0; c < detectors_.size(); ++c) {
       const bool map_gradient = candidates_[c].covariance_model == proto::MAP_GRADIENT;
       detectors_[c].Update(map_gradient ? estimate.models.value().map_gradient : estimate.models.value().point_to_line,
-                           estimate.matched_pose);
+                           estimate.matched_pose, estimate.odometry);
       dataset_->candidate_scores[c].push_back(detectors_[c].score());
     }
   }

@@ -117,6 +117,7 @@ LocalisationEstimate Localiser::Estimate(const MatchResult& match, const common:
   estimate.health_score = detector_.score();
   estimate.lost = detector_.lost();
   estimate.num_points = static_cast<int>(points_.size());
+  estimate.odometry = odometry;
   return estimate;
 }
 

@@ -42,6 +42,7 @@ struct LocalisationEstimate {
   double health_score;
   bool lost;
   int num_points;                 // returns the matcher used
+  OdometryStep odometry;          // the wheel odometry read for this scan (zero if none was needed)
 };
 
 // The robot's only pose estimate: the scan matcher run on every raw scan, plus eq. 7's
