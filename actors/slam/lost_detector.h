@@ -32,7 +32,9 @@ class LostDetector {
   // decomposed it), the pose the matcher estimated and the wheel odometry since the last
   // scan. The filter's process noise follows the configured process_noise_source, one of
   // the two; never the truth.
-  void Update(const PoseCovariance& scan, const common::Pose2& estimate, const OdometryStep& odometry = {});
+  // No default for the odometry: a caller that forgot it would silently freeze a
+  // WHEEL_ODOMETRY filter (calibrate's candidates once did).
+  void Update(const PoseCovariance& scan, const common::Pose2& estimate, const OdometryStep& odometry);
 
   // The configured signal of the last scan, before persistence, in its own unit.
   double signal() const { return signal_; }

@@ -34,40 +34,40 @@ proto::LostDetectorOptions Options(proto::HealthSignal signal, double threshold,
 
 TEST(LostDetector, DetCIsThePapersSignal) {
   LostDetector detector(Options(proto::DET_C, 1e-15), kSigma);
-  detector.Update(Scan(RoomHessian()), {});
+  detector.Update(Scan(RoomHessian()), {}, {});
   EXPECT_DOUBLE_EQ(detector.signal(), CovarianceFromHessian(RoomHessian(), kSigma).det);
   EXPECT_FALSE(detector.lost());
-  detector.Update(Scan(CorridorHessian()), {});
+  detector.Update(Scan(CorridorHessian()), {}, {});
   EXPECT_TRUE(detector.lost());
 }
 
 TEST(LostDetector, WorstStdIsTheLargestPositionStandardDeviationInMetres) {
   LostDetector detector(Options(proto::WORST_STD, 0.01), kSigma);
   // C = 2 sigma^2 H^-1: along x 2e-4 / 4e4 = 5e-9 m^2, std 7.1e-5 m.
-  detector.Update(Scan(RoomHessian()), {});
+  detector.Update(Scan(RoomHessian()), {}, {});
   EXPECT_NEAR(detector.signal(), std::sqrt(2 * kSigma * kSigma / 4e4), 1e-12);
   // A rotated corridor: the worst direction is found whatever the axes.
   const double a = 0.7;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   rotation.topLeftCorner<2, 2>() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
   Eigen::Matrix3d hessian = Eigen::Vector3d(1.0, 4e4, 1e4).asDiagonal();
-  detector.Update(Scan(rotation * hessian * rotation.transpose()), {});
+  detector.Update(Scan(rotation * hessian * rotation.transpose()), {}, {});
   EXPECT_NEAR(detector.signal(), std::sqrt(2 * kSigma * kSigma / 1.0), 1e-6);
   EXPECT_TRUE(detector.lost());
 }
 
 TEST(LostDetector, PersistenceNeedsKOfTheLastNScans) {
   LostDetector detector(Options(proto::WORST_STD, 0.01, 2, 3), kSigma);
-  detector.Update(Scan(CorridorHessian()), {});
+  detector.Update(Scan(CorridorHessian()), {}, {});
   EXPECT_FALSE(detector.lost());  // 1 of 1 so far
-  detector.Update(Scan(RoomHessian()), {});
+  detector.Update(Scan(RoomHessian()), {}, {});
   EXPECT_FALSE(detector.lost());  // 1 of 2
-  detector.Update(Scan(CorridorHessian()), {});
+  detector.Update(Scan(CorridorHessian()), {}, {});
   EXPECT_TRUE(detector.lost());   // 2 of 3
-  detector.Update(Scan(RoomHessian()), {});
+  detector.Update(Scan(RoomHessian()), {}, {});
   EXPECT_FALSE(detector.lost());  // room, corridor, room: 1 of 3
   detector.Reset({});
-  detector.Update(Scan(CorridorHessian()), {});
+  detector.Update(Scan(CorridorHessian()), {}, {});
   EXPECT_FALSE(detector.lost());  // a new episode forgets
 }
 
@@ -78,8 +78,8 @@ TEST(LostDetector, TheFilterShrugsOffABriefWeakScanButAccumulatesAlongAFeaturele
   common::Pose2 pose;
   auto drive = [&](const Eigen::Matrix3d& hessian) {
     pose.x += 0.02;  // 2 cm per scan, as the estimate moves
-    filter.Update(Scan(hessian), pose);
-    single.Update(Scan(hessian), pose);
+    filter.Update(Scan(hessian), pose, {0.02, 0.0});
+    single.Update(Scan(hessian), pose, {0.02, 0.0});
   };
   for (int i = 0; i < 50; ++i) drive(RoomHessian());
   EXPECT_LT(filter.signal(), 1e-3);
@@ -100,7 +100,7 @@ TEST(LostDetector, TheFilterFollowsTheEstimatesMotionNotTime) {
   LostDetector filter(Options(proto::FILTERED_WORST_STD, 0.01), kSigma);
   filter.Reset({});
   // Standing still in a corridor: only the 1e-7 floor accumulates (std 3e-4 m per scan^0.5).
-  for (int i = 0; i < 100; ++i) filter.Update(Scan(CorridorHessian()), {});
+  for (int i = 0; i < 100; ++i) filter.Update(Scan(CorridorHessian()), {}, {});
   EXPECT_LT(filter.signal(), 0.004);
   EXPECT_FALSE(filter.lost());
 }
@@ -146,7 +146,7 @@ TEST(LostDetector, WithWheelOdometryTheEstimatesOwnJumpsAddNoProcessNoise) {
 TEST(LostDetector, ANonFiniteHessianGivesAHugeFiniteSignal) {
   LostDetector detector(Options(proto::WORST_STD, 0.01), kSigma);
   Eigen::Matrix3d nan = Eigen::Matrix3d::Constant(std::nan(""));
-  detector.Update(Scan(nan), {});
+  detector.Update(Scan(nan), {}, {});
   EXPECT_TRUE(std::isfinite(detector.signal()));
   EXPECT_TRUE(detector.lost());
 }
