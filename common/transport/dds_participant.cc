@@ -6,6 +6,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <spdlog/spdlog.h>
 
@@ -38,6 +39,21 @@ constexpr int kInitialPeersIdRange = 24;
 // The participant's listener takes no entity statuses: with any, Fast DDS would hand it
 // (not the readers' own listeners) their data-available events.
 const eprosima::fastdds::dds::StatusMask kNoStatuses = eprosima::fastdds::dds::StatusMask::none();
+
+// Every lsnav process holds one participant, so Fast DDS's intraprocess shortcut only ever
+// joins participants of one test process. On 2.9.1 that shortcut lost reliable samples:
+// the writes after the first to land never arrived nor were acknowledged, in 6 of 150
+// runs of ActorReportChannel under load (0 of 200 over shared memory). Off, tests take the
+// transport path the processes do. Process-wide, so set before the first participant.
+void SendEvenWithinTheProcessThroughTheTransport() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    eprosima::fastrtps::LibrarySettingsAttributes settings =
+        eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings();
+    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+  });
+}
 
 // Fast DDS reports a peer it refuses (no credentials, another CA) only as a warning
 // repeated every second; this says it once per peer and counts it among the drops.
@@ -144,6 +160,7 @@ std::unique_ptr<DdsParticipant> DdsParticipant::Create(const proto::TransportOpt
                                                        const std::string& experiment_id, const std::string& name,
                                                        std::string* error, const std::string& partition) {
   DdsDrops::Install();
+  SendEvenWithinTheProcessThroughTheTransport();
   const std::string partition_name = partition.empty() ? experiment_id : partition;
   auto* factory = DomainParticipantFactory::get_instance();
   eprosima::fastdds::dds::DomainParticipantQos qos = factory->get_default_participant_qos();
