@@ -56,6 +56,7 @@ TEST(ConfigValidator, AnAnnealedLearningRateNeedsAPositiveFinalRateNoLargerThanT
 TEST(ConfigValidator, TheLocalisableGeodesicNeedsItsThreshold) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
+  config.mutable_env()->mutable_reward()->clear_localisable_max_std_m();
   EXPECT_EQ(OnlyError(config),
             "env.reward.localisable_max_std_m: must be > 0 with shaping TRUE_LOCALISABLE_GEODESIC, got 0");
   config.mutable_env()->mutable_reward()->set_localisable_max_std_m(0.007);
