@@ -28,8 +28,9 @@ TEST(ActorReportChannel, TheNewestCountOfEverySessionArrivesAndTheLastIsMarkedSt
   ASSERT_TRUE(WaitFor([&] { return publisher->Publish(10, 3, false) && !subscriber->Latest().empty(); }));
   ASSERT_TRUE(publisher->Publish(25, 4, false));
   // The last report waits for the learner's acknowledgment, but what counts is that it
-  // arrives: under load Fast DDS 2.9.1 once never acknowledged within 3 s (1 run in 25)
-  // a report that had arrived.
+  // arrives. Both failures seen here (an acknowledgment missing for 3 s, in 1 run of 25;
+  // later a report that never arrived, in 6 of 150 under load) came with Fast DDS
+  // 2.9.1's intraprocess delivery, which dds_participant.cc now turns off.
   publisher->Publish(40, 5, true);
   ASSERT_TRUE(WaitFor([&] { return subscriber->Latest().begin()->second.stopped; }));
   const auto latest = subscriber->Latest();
