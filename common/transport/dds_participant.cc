@@ -43,7 +43,7 @@ const eprosima::fastdds::dds::StatusMask kNoStatuses = eprosima::fastdds::dds::S
 // Every lsnav process holds one participant, so Fast DDS's intraprocess shortcut only ever
 // joins participants of one test process. On 2.9.1 that shortcut lost reliable samples:
 // the writes after the first to land never arrived nor were acknowledged, in 6 of 150
-// runs of ActorReportChannel under load (0 of 200 over shared memory). Off, tests take the
+// runs of ActorReportChannel under load (0 of 350 with it off). Off, tests take the
 // transport path the processes do. Process-wide, so set before the first participant.
 void SendEvenWithinTheProcessThroughTheTransport() {
   static std::once_flag once;
