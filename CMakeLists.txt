@@ -39,7 +39,9 @@ function(lsnav_add_test name)
   cmake_parse_arguments(ARG "FASTDDS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
-  set(properties "")
+  # One cache directory per build: a build's tests share the localisable field (and a
+  # restarted actor reads it back), and none writes the user's own cache.
+  set(properties ENVIRONMENT "LSNAV_CACHE_DIR=${CMAKE_BINARY_DIR}/cache")
   if(ARG_LABELS)
     list(APPEND properties LABELS "${ARG_LABELS}")
   endif()

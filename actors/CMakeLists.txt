@@ -46,12 +46,13 @@ add_library(lsnav_env STATIC
   env/health_drive.cc
   env/health_map.cc
   env/nav_env.cc
+  env/cell_rule_cache.cc
   env/nav_map.cc
   env/observation.cc
   env/rollout.cc)
 target_link_libraries(lsnav_env PUBLIC lsnav_slam lsnav_sim lsnav_common)
 
-lsnav_add_test(env_test SOURCES env/nav_env_test.cc env/nav_map_test.cc env/health_drive_test.cc LIBS lsnav_env LABELS sanitize)
+lsnav_add_test(env_test SOURCES env/cell_rule_cache_test.cc env/nav_env_test.cc env/nav_map_test.cc env/health_drive_test.cc LIBS lsnav_env LABELS sanitize)
 
 # The actor side of training: the Eigen policy stepping environments into sequences.
 add_library(lsnav_actor STATIC

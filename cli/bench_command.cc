@@ -86,6 +86,7 @@ void PrintMap(const proto::MapBenchmark& r) {
   std::printf("map %s, %d wall segments, start sampler grid of %d cells, medians of %d loads, one core\n",
               r.map().c_str(), r.num_walls(), r.grid_cells(), r.loads());
   std::printf("  NavMap load                 %8.1f ms\n", r.load_ms());
+  std::printf("  NavMap load, cached         %8.1f ms\n", r.cached_load_ms());
   std::printf("  start sampler grid          %8.1f ms\n", r.sampler_grid_ms());
   std::printf("  same cells, per-cell rule   %8.1f ms  (x%.1f the grid; %d cells differ)\n", r.per_cell_rule_ms(),
               r.per_cell_rule_over_grid(), r.cells_differing());

@@ -15,9 +15,15 @@ services:
     env_file: lsnav.env
     network_mode: host
     command: ["actor"]
+    # A map's localisable field, computed by the first actor, read by every later start.
     volumes:
       - ./security/keys:/lsnav/deploy/security/keys:ro
+      - cache:/cache
     environment:
       LSNAV_LEARNER_HOST: ${LSNAV_LEARNER_HOST:?set LSNAV_LEARNER_HOST to the learner host's address}
       LSNAV_SECURITY: ${LSNAV_SECURITY:-off}
+      LSNAV_CACHE_DIR: /cache
     stop_signal: SIGTERM
+
+volumes:
+  cache: {}

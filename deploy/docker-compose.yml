@@ -45,8 +45,14 @@ services:
     environment:
       LSNAV_LEARNER_HOST: 127.0.0.1
       LSNAV_SECURITY: ${LSNAV_SECURITY:-off}
+      LSNAV_CACHE_DIR: /cache
+    # A map's localisable field, computed by the first actor, read by every later start.
+    volumes:
+      - ./security/keys:/lsnav/deploy/security/keys:ro
+      - cache:/cache
     depends_on: [learner]
     stop_signal: SIGTERM
 
 volumes:
   runs: {}
+  cache: {}

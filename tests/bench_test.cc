@@ -24,6 +24,7 @@ TEST(BenchMap, TimesTheLoadAndTheSamplerGridThatMatchesThePerCellRule) {
     EXPECT_EQ(bench.cells_differing(), 0) << map;
     EXPECT_GT(bench.grid_cells(), 1000) << map;
     EXPECT_GT(bench.load_ms(), 0);
+    EXPECT_GT(bench.cached_load_ms(), 0);
     EXPECT_GT(bench.sampler_grid_ms(), 0);
     EXPECT_GT(bench.per_cell_rule_ms(), 0);
     EXPECT_GT(bench.per_cell_rule_over_grid(), 0);

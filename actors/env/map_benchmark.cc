@@ -1,7 +1,12 @@
 #include "actors/env/map_benchmark.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "actors/env/nav_map.h"
@@ -37,14 +42,25 @@ bool RunMapBenchmark(const proto::ExperimentConfig& config, int loads, proto::Ma
   std::shared_ptr<const NavMap> map;
   const double clearance = config.robot().radius_m() + config.env().sampler().clearance_margin_m();
   const double cell = sim::PoseSampler::kCellSize;
-  std::vector<double> load_ms, grid_ms, rule_ms, ratios;
+  std::vector<double> load_ms, cached_load_ms, grid_ms, rule_ms, ratios;
   int differing = 0, cells = 0;
+  // A cache directory of this run alone, emptied before every first load.
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() / ("lsnav_bench_map_" + std::to_string(::getpid()));
+  const char* user_directory = std::getenv("LSNAV_CACHE_DIR");
+  const std::string restore = user_directory != nullptr ? user_directory : "";
+  ::setenv("LSNAV_CACHE_DIR", directory.c_str(), 1);
   for (int i = 0; i < loads; ++i) {
-    auto start = Clock::now();
-    map = NavMap::Load(config.simulator().map(), config, error);
-    if (map == nullptr) return false;
-    load_ms.push_back(MillisSince(start));
+    std::filesystem::remove_all(directory);
+    for (std::vector<double>* times : {&load_ms, &cached_load_ms}) {
+      const auto start = Clock::now();
+      map = NavMap::Load(config.simulator().map(), config, error);
+      if (map == nullptr) break;
+      times->push_back(MillisSince(start));
+    }
+    if (map == nullptr) break;
 
+    auto start = Clock::now();
     start = Clock::now();
     const sim::ClearanceGrid grid(map->geometry(), clearance, cell);
     grid_ms.push_back(MillisSince(start));
@@ -54,11 +70,19 @@ bool RunMapBenchmark(const proto::ExperimentConfig& config, int loads, proto::Ma
     ratios.push_back(rule_ms.back() / grid_ms.back());
     cells = grid.width() * grid.height();
   }
+  std::filesystem::remove_all(directory);
+  if (user_directory != nullptr) {
+    ::setenv("LSNAV_CACHE_DIR", restore.c_str(), 1);
+  } else {
+    ::unsetenv("LSNAV_CACHE_DIR");
+  }
+  if (map == nullptr) return false;
   result->set_map(map->map().name());
   result->set_loads(loads);
   result->set_num_walls(static_cast<int>(map->geometry().segments().size()));
   result->set_grid_cells(cells);
   result->set_load_ms(common::Median(load_ms));
+  result->set_cached_load_ms(common::Median(cached_load_ms));
   result->set_sampler_grid_ms(common::Median(grid_ms));
   result->set_per_cell_rule_ms(common::Median(rule_ms));
   result->set_per_cell_rule_over_grid(common::Median(ratios));

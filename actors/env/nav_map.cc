@@ -2,11 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <set>
 #include <vector>
 
+#include <fmt/format.h>
+#include <google/protobuf/text_format.h>
+#include <spdlog/spdlog.h>
+
+#include "actors/env/cell_rule_cache.h"
 #include "actors/sim/map_loader.h"
 #include "actors/slam/scan_localisability.h"
+#include "common/config/provenance.h"
 
 namespace lsnav::actors::env {
 namespace {
@@ -56,6 +64,20 @@ bool InSight(const sim::ClearanceGrid& grid, const Eigen::Vector2d& a, const Eig
   return true;
 }
 
+// Everything the localisable rule of a cell reads: the map, the robot's size (which
+// components an episode uses), the lidar and scan model, the threshold and its margin.
+std::string LocalisableRuleKey(const proto::Map& map, const proto::ExperimentConfig& config) {
+  std::string map_text, lidar, localisation;
+  google::protobuf::TextFormat::PrintToString(map, &map_text);
+  google::protobuf::TextFormat::PrintToString(config.lidar(), &lidar);
+  google::protobuf::TextFormat::PrintToString(config.localisation(), &localisation);
+  return fmt::format("map {} cell {} lattice {} radius {} max_std {} margin {} lidar {} localisation {}",
+                     common::TextHash(map_text), kPathCell,
+                     kLocalisabilityLattice, config.robot().radius_m(), config.env().reward().localisable_max_std_m(),
+                     config.env().reward().localisable_margin_m(), common::TextHash(lidar),
+                     common::TextHash(localisation));
+}
+
 }  // namespace
 
 NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
@@ -76,18 +98,33 @@ sim::ClearanceGrid NavMap::ShapingGrid(const proto::ExperimentConfig& config) co
     return {geometry_, clearance, kPathCell, [this](const Eigen::Vector2d& c) { return geometry_.InRegion(c, proto::UNSAFE); }};
   }
   if (reward.shaping() != proto::TRUE_LOCALISABLE_GEODESIC) return {geometry_, clearance, kPathCell};
-  slam::ScanLocalisability localisability(geometry_, config.lidar(), config.localisation(), kLocalisabilityLattice);
-  const std::set<int> used = UsedComponents(path_grid_, geometry_);
+  // Built only if a cell is missing from the cache: its lidar and lattice are the cost.
+  std::optional<slam::ScanLocalisability> localisability;
+  std::optional<std::set<int>> used;
   const auto weak = [&](const Eigen::Vector2d& p) {
-    return used.count(path_grid_.Component(p)) > 0 && localisability.WorstStd(p) > reward.localisable_max_std_m();
+    if (!localisability) localisability.emplace(geometry_, config.lidar(), config.localisation(), kLocalisabilityLattice);
+    return used->count(path_grid_.Component(p)) > 0 && localisability->WorstStd(p) > reward.localisable_max_std_m();
   };
   // In sight only: a weak place beyond a wall (a thin segment) is another room's.
   const std::vector<Eigen::Vector2d> margin = DiscOffsets(reward.localisable_margin_m(), kPathCell);
-  return {geometry_, clearance, kPathCell, [&](const Eigen::Vector2d& c) {
-            if (used.count(path_grid_.Component(c)) == 0) return true;
-            return std::any_of(margin.begin(), margin.end(),
-                               [&](const Eigen::Vector2d& o) { return weak(c + o) && InSight(path_grid_, c, c + o); });
-          }};
+  const auto blocked = [&](const Eigen::Vector2d& c) {
+    if (!used) used = UsedComponents(path_grid_, geometry_);
+    if (used->count(path_grid_.Component(c)) == 0) return true;
+    return std::any_of(margin.begin(), margin.end(),
+                       [&](const Eigen::Vector2d& o) { return weak(c + o) && InSight(path_grid_, c, c + o); });
+  };
+  const std::string key = LocalisableRuleKey(geometry_.map(), config);
+  const std::string directory = CacheDirectory();
+  CellRuleCache cache(directory.empty() ? "" : directory + "/localisable-" + common::TextHash(key) + ".cells", key,
+                      path_grid_.width() * path_grid_.height());
+  sim::ClearanceGrid grid(geometry_, clearance, kPathCell, [&](const Eigen::Vector2d& c) {
+    return cache.Get(path_grid_.Index(c), [&] { return blocked(c); });
+  });
+  // A cache that cannot be written costs the next start time, not this one its field.
+  std::error_code ignored;
+  if (!directory.empty()) std::filesystem::create_directories(directory, ignored);
+  if (std::string error; !cache.Save(&error)) spdlog::warn("localisable field not cached: {}", error);
+  return grid;
 }
 
 std::shared_ptr<const NavMap> NavMap::Load(const std::string& name_or_path,

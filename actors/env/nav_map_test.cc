@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -119,6 +122,56 @@ TEST(NavMap, TheShapingClearanceClosesAGapTheRobotOnlyJustFits) {
   EXPECT_LT(way(0), 3.0);
   EXPECT_GT(way(0.15), 12.0);  // round by the north gap
   EXPECT_LT(way(0.15), 16.0);
+}
+
+// Every cell's distance to one goal, on a 0.25 m lattice over the map.
+std::vector<double> FieldSamples(const NavMap& map, const Eigen::Vector2d& goal) {
+  const sim::GeodesicField field = map.ShapingFieldTo(goal);
+  const auto& bounds = map.map().bounds();
+  std::vector<double> samples;
+  for (double x = bounds.min().x(); x <= bounds.max().x(); x += 0.25) {
+    for (double y = bounds.min().y(); y <= bounds.max().y(); y += 0.25) samples.push_back(field.DistanceFrom({x, y}));
+  }
+  return samples;
+}
+
+TEST(NavMap, TheLocalisableFieldIsCachedOnDiskAndReadBackUnchanged) {
+  const std::string directory = tests::TempPath("cache");
+  ASSERT_EQ(::setenv("LSNAV_CACHE_DIR", directory.c_str(), 1), 0);
+  proto::ExperimentConfig config = Config();
+  config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_LOCALISABLE_GEODESIC);
+  config.mutable_env()->mutable_reward()->set_localisable_max_std_m(kLocalisableMaxStd);
+  std::string error;
+  const auto computed = NavMap::Load("corridor", config, &error);
+  ASSERT_NE(computed, nullptr) << error;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) files.push_back(entry.path());
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0].filename().string().rfind("localisable-", 0), 0u) << files[0];
+  const auto written = std::filesystem::last_write_time(files[0]);
+  std::ifstream in(files[0], std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+  const Eigen::Vector2d goal(computed->map().scenarios(0).goal().x(), computed->map().scenarios(0).goal().y());
+  const std::vector<double> field = FieldSamples(*computed, goal);
+  const auto cached = NavMap::Load("corridor", config, &error);
+  ASSERT_NE(cached, nullptr) << error;
+  EXPECT_EQ(FieldSamples(*cached, goal), field);
+  EXPECT_EQ(std::filesystem::last_write_time(files[0]), written);  // read, nothing recomputed
+
+  // A damaged file is recomputed, to the same field, and rewritten.
+  std::ofstream(files[0], std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  const auto recomputed = NavMap::Load("corridor", config, &error);
+  ASSERT_NE(recomputed, nullptr) << error;
+  EXPECT_EQ(FieldSamples(*recomputed, goal), field);
+  std::ifstream again(files[0], std::ios::binary);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()), bytes);
+
+  // Another threshold is another rule, in a file of its own.
+  config.mutable_env()->mutable_reward()->set_localisable_max_std_m(2 * kLocalisableMaxStd);
+  ASSERT_NE(NavMap::Load("corridor", config, &error), nullptr) << error;
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()), 2);
+  std::filesystem::remove_all(directory);
 }
 
 TEST(NavMap, TheLocalisableFieldKeepsALocalisableCorridorOpen) {

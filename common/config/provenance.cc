@@ -16,6 +16,10 @@ std::string ConfigHash(const proto::ExperimentConfig& config) {
   what.clear_experiment_id();
   std::string text;
   google::protobuf::TextFormat::PrintToString(what, &text);
+  return TextHash(text);
+}
+
+std::string TextHash(const std::string& text) {
   uint64_t hash = 14695981039346656037ull;
   for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
   return fmt::format("{:016x}", hash);

@@ -17,4 +17,7 @@ std::string BuildCommit();
 // makes it unique per launch for its DDS partition), not what was run.
 std::string ConfigHash(const proto::ExperimentConfig& config);
 
+// 16 hex digits: FNV-1a (64 bit) of `text`.
+std::string TextHash(const std::string& text);
+
 }  // namespace lsnav::common
