@@ -17,6 +17,7 @@ target_link_libraries(lsnav_learner PUBLIC lsnav_common PRIVATE lsnav_transport 
 
 lsnav_add_test(learner_test
   SOURCES learning_path_test.cc learning_rate_schedule_test.cc n_step_test.cc policy_file_test.cc q_network_test.cc replay/recurrent_replay_test.cc run_recorder_test.cc trainer_test.cc training_curve_test.cc
+          training_run_test.cc
   LIBS lsnav_learner ${TORCH_LIBRARIES} LABELS sanitize)
 
 add_executable(lsnav-learner learner_main.cc)

@@ -17,7 +17,8 @@ namespace lsnav::learner {
 struct RunFacts {
   // The learner's own counts, which the summary carries as they are: experiment_id,
   // updates, resumed_from_update, sequences_inserted (this session),
-  // mean_policy_lag_updates, weights_version_final, skipped_updates, weights_withheld.
+  // mean_policy_lag_updates, weights_version_final, skipped_updates, weights_withheld,
+  // final_learning_rate.
   proto::TrainingSummary counts;
   std::string configured_map;       // the map if no record names one
   double clock_offset = 0;          // where this session's clock started

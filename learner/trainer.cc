@@ -88,9 +88,14 @@ Trainer::Trainer(const proto::ExperimentConfig& config, uint64_t seed)
 Trainer::~Trainer() = default;
 
 void Trainer::ApplyLearningRate() {
-  const double rate = schedule_.At(updates_);
+  const double rate = schedule_.At(updates_, budget_spent_);
   for (auto& group : model_->optimizer.param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+}
+
+void Trainer::SetBudgetSpent(double share) {
+  budget_spent_ = share;
+  ApplyLearningRate();
 }
 
 double Trainer::learning_rate() const {

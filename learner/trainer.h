@@ -50,8 +50,12 @@ class Trainer {
   const common::NetworkLayout& layout() const { return layout_; }
   int64_t updates() const { return updates_; }
   int64_t skipped_updates() const { return skipped_updates_; }
-  // The step size the next update takes (LearningRateSchedule at updates()).
+  // The step size the next update takes (LearningRateSchedule at updates() and the
+  // budget spent).
   double learning_rate() const;
+  // The share of the run's budget spent, in [0, 1], which a budget-relative decay reads;
+  // it applies from the next update on.
+  void SetBudgetSpent(double share);
 
   // Checkpoints hold the model, the target, the optimiser, the update count and the
   // config, written atomically (temporary file, fsync, rename). Load fails with one
@@ -78,6 +82,7 @@ class Trainer {
   const LearningRateSchedule schedule_;
   std::unique_ptr<Model> model_;
   int64_t updates_ = 0;
+  double budget_spent_ = 0;
   int64_t skipped_updates_ = 0;
 };
 

@@ -145,6 +145,22 @@ TEST(Trainer, StepsAtTheAnnealedLearningRateAndAResumedRunKeepsItsPlaceInTheSche
   EXPECT_NEAR(trainer.learning_rate(), 1e-4, 1e-12);
 }
 
+TEST(Trainer, OverAShareOfTheBudgetTheRateFollowsTheBudgetSpent) {
+  const auto config = Config({"learner.learning_rate=1e-3", "learner.final_learning_rate=1e-4",
+                              "learner.learning_rate_decay_budget=0.5"});
+  Trainer trainer(config, 1);
+  std::mt19937_64 rng(3);
+  std::vector<double> priorities;
+  for (int i = 0; i < 3; ++i) trainer.Update(BanditBatch(config, &rng), &priorities);
+  EXPECT_DOUBLE_EQ(trainer.learning_rate(), 1e-3);  // updates alone do not anneal it
+  trainer.SetBudgetSpent(0.25);
+  EXPECT_NEAR(trainer.learning_rate(), 5.5e-4, 1e-12);
+  trainer.Update(BanditBatch(config, &rng), &priorities);
+  EXPECT_NEAR(trainer.learning_rate(), 5.5e-4, 1e-12);
+  trainer.SetBudgetSpent(0.75);
+  EXPECT_NEAR(trainer.learning_rate(), 1e-4, 1e-12);
+}
+
 TEST(Trainer, CorruptOrMismatchedCheckpointIsAClearError) {
   const auto config = Config();
   const auto garbage = tests::TempPath("garbage.ckpt");

@@ -44,6 +44,7 @@ struct TrainingRun::State {
   int64_t resumed_from = 0;
   std::atomic<double> first_update_seconds{-1};  // this session's, on Seconds()' clock
   std::atomic<double> training_end_seconds{-1};
+  std::atomic<double> budget_spent{0};  // share of RunUntil's budget, for the trainer's schedule
   std::unique_ptr<RunRecorder> recorder;
   Clock::time_point start = Clock::now();
 
@@ -110,6 +111,7 @@ void TrainingRun::Train() {
     const bool sampled = s_->replay.Sample(learner.batch_size(), kWait, &batch);
     s_->starved_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - asked).count();
     if (!sampled) continue;
+    s_->trainer.SetBudgetSpent(s_->budget_spent);
     if (!s_->trainer.Update(batch, &priorities).applied) {
       if (s_->skipped_updates++ == 0) spdlog::warn("a batch with a non-finite loss or gradient was skipped");
       continue;
@@ -161,6 +163,7 @@ void TrainingRun::RunUntil(const TrainingBudget& budget, const std::atomic<bool>
                    extra ? "  " + extra() : "");
       s_->recorder->AddProgress(now, s_->updates, window);
     }
+    s_->budget_spent = budget.Spent(now - begin, s_->updates);
     if (now - begin >= budget.minutes * 60) break;
     if (budget.max_updates > 0 && s_->updates >= budget.max_updates) break;
     if (budget.target_success_rate > 0 && window.full && window.success >= budget.target_success_rate) break;
@@ -199,6 +202,7 @@ bool TrainingRun::Finish(proto::TrainingSummary* summary, std::string* error) {
   c.set_weights_version_final(s_->weights_version);
   c.set_skipped_updates(s_->skipped_updates);
   c.set_weights_withheld(s_->weights_withheld);
+  c.set_final_learning_rate(s_->trainer.learning_rate());
   return s_->recorder->Finish(facts, summary, error);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -17,6 +18,14 @@ struct TrainingBudget {
   double minutes = 5;
   int64_t max_updates = 0;          // 0: no limit
   double target_success_rate = 0;   // stop once the last-100 success rate reaches it; 0: off
+
+  // How much of what ends the run first is used, in [0, 1]: its minutes (this
+  // session's `seconds`) or its updates (the run's, as RunUntil counts them).
+  double Spent(double seconds, int64_t updates) const {
+    double spent = seconds / (minutes * 60);
+    if (max_updates > 0) spent = std::max(spent, static_cast<double>(updates) / max_updates);
+    return std::clamp(spent, 0.0, 1.0);
+  }
 };
 
 // The learner's half of a training run, the same for `lsnav train --inprocess` and for

@@ -47,6 +47,8 @@ TrainedRun Train(const std::string& how, const std::string& name) {
   std::filesystem::remove_all(out);
   const std::string command = std::string(LSNAV_BIN) + " train " + how +
                               " --map open_room --minutes 0.25 --out " + out +
+                              // annealed over the first half of the 15 s
+                              " --set learner.final_learning_rate=1e-4 --set learner.learning_rate_decay_budget=0.5" +
                               " --set transport.udp_interfaces=127.0.0.1 --set transport.domain_id=" +
                               std::to_string(kDomain) + " 2>&1";
   const ProcessResult result = Execute(command);
@@ -101,6 +103,8 @@ void ExpectInvariants(const TrainedRun& run, const std::string& how) {
   EXPECT_GE(s.weights_version_final(), 1u);
   // The run's budget was 15 s; training time is what the rates are over.
   EXPECT_NEAR(s.wall_seconds(), 15, 3);
+  // Its rate annealed over the first half of that budget, in either way of running.
+  EXPECT_NEAR(s.final_learning_rate(), 1e-4, 1e-12);
 }
 
 TEST(SummaryParity, InProcessAndOneActorOverDdsGiveTheSameFieldsWithTheSameMeaning) {

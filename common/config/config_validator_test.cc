@@ -49,6 +49,14 @@ TEST(ConfigValidator, AnAnnealedLearningRateNeedsAPositiveFinalRateNoLargerThanT
   EXPECT_EQ(OnlyError(config), "learner.final_learning_rate: an annealed rate must not grow: 0.002 > learning_rate 0.001");
   config.mutable_learner()->set_final_learning_rate(1e-4);
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+  config.mutable_learner()->set_learning_rate_decay_budget(0.5);
+  EXPECT_EQ(OnlyError(config),
+            "learner.learning_rate_decay_budget: set it or learning_rate_decay_updates, not both");
+  config.mutable_learner()->set_learning_rate_decay_updates(0);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+  config.mutable_learner()->set_learning_rate_decay_budget(1.5);
+  EXPECT_EQ(OnlyError(config), "learner.learning_rate_decay_budget: must be in [0, 1], got 1.5");
+  config.mutable_learner()->set_learning_rate_decay_budget(0);
   config.mutable_learner()->set_learning_rate_decay_updates(-1);
   EXPECT_EQ(OnlyError(config), "learner.learning_rate_decay_updates: must be >= 0, got -1");
 }
