@@ -128,7 +128,7 @@ TEST(Trainer, CheckpointRestoresQValuesBitForBit) {
 
 TEST(Trainer, StepsAtTheAnnealedLearningRateAndAResumedRunKeepsItsPlaceInTheSchedule) {
   const auto config = Config({"learner.learning_rate=1e-3", "learner.final_learning_rate=1e-4",
-                              "learner.learning_rate_decay_updates=4"});
+                              "learner.learning_rate_decay_budget=0", "learner.learning_rate_decay_updates=4"});
   Trainer trainer(config, 1);
   std::mt19937_64 rng(3);
   std::vector<double> priorities;

@@ -40,10 +40,10 @@ TEST(Cli, PaperConfigChecks) {
   EXPECT_EQ(run.exit_code, 0) << run.out;
   EXPECT_TRUE(std::regex_match(run.out, std::regex("configs/paper.textproto: valid \\(config hash [0-9a-f]{16}\\)\n")))
       << run.out;
-  // The same config reached through bases has the same hash (`localisable_geodesic` puts
-  // back on `full` the shaping that `full` takes off the shipped config); a changed seed
-  // does not.
-  const ProcessResult same = Execute(kLsnav + " config check configs/experiments/localisable_geodesic.textproto");
+  // The same config reached through bases has the same hash (`localisable_anneal` puts
+  // back on `full` the shaping and the annealed rate that `full` takes off the shipped
+  // config); a changed seed does not.
+  const ProcessResult same = Execute(kLsnav + " config check configs/experiments/localisable_anneal.textproto");
   EXPECT_EQ(same.out.substr(same.out.find("(")), run.out.substr(run.out.find("(")));
   const ProcessResult other = Execute(kLsnav + " config check configs/paper.textproto --set seed=2");
   EXPECT_NE(other.out.substr(other.out.find("(")), run.out.substr(run.out.find("(")));

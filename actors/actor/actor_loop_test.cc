@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <random>
+#include <set>
 #include <thread>
 
+#include "actors/actor/exploration.h"
 #include "actors/sim/sim_test_maps.h"
 #include "common/config/experiment_config.h"
 #include "common/nn/network_layout.h"
@@ -83,6 +86,7 @@ class FakeLearner : public ExperienceSink {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!present_) return false;
     episode_seeds_.push_back(record.seed());
+    episode_epsilons_.insert(record.epsilon());
     return true;
   }
   bool Flush(std::chrono::milliseconds) override { return true; }
@@ -99,6 +103,10 @@ class FakeLearner : public ExperienceSink {
     std::lock_guard<std::mutex> lock(mutex_);
     return episode_seeds_.size();
   }
+  std::set<double> episode_epsilons() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return episode_epsilons_;
+  }
 
  private:
   mutable std::mutex mutex_;
@@ -107,6 +115,7 @@ class FakeLearner : public ExperienceSink {
   int64_t room_ = 0;
   std::vector<uint64_t> versions_;
   std::vector<uint64_t> episode_seeds_;
+  std::set<double> episode_epsilons_;
 };
 
 template <typename Predicate>
@@ -184,6 +193,12 @@ TEST_F(ActorLoopTest, WithoutALearnerItActsOnKeepsTheNewestAndHandsThemOverOnRet
   EXPECT_EQ(status.episodes_held(), 0);
   EXPECT_EQ(static_cast<int64_t>(learner_.episodes()), status.episodes());
   EXPECT_GT(status.sequences_dropped(), 0);
+  // Each record carries the exploration rate of the environment that drove it.
+  const std::vector<double> ladder = ActorEpsilons(config.actor(), 0, 1);
+  for (const double epsilon : learner_.episode_epsilons()) {
+    EXPECT_NE(std::find(ladder.begin(), ladder.end(), epsilon), ladder.end()) << epsilon;
+  }
+  EXPECT_GT(learner_.episode_epsilons().size(), 1u);
   // With the learner back, nothing made is left behind at the end.
   EXPECT_TRUE(status.learner_present());
   EXPECT_EQ(status.backlog(), 0);

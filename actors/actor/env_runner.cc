@@ -61,6 +61,7 @@ bool EnvRunner::Step() {
     if (episodes_) {
       proto::EpisodeRecord record = slot.env->record();
       record.set_policy_version(version_);
+      record.set_epsilon(slot.epsilon);
       episodes_(record, slot.env->trajectory());
     }
     Begin(&slot);

@@ -43,6 +43,10 @@ TEST(ConfigValidator, OverlapMustCoverBurnIn) {
 
 TEST(ConfigValidator, AnAnnealedLearningRateNeedsAPositiveFinalRateNoLargerThanTheFirst) {
   auto config = PaperConfig();
+  // The shipped config anneals over its budget; these start from a constant rate.
+  config.mutable_learner()->set_learning_rate_decay_budget(0);
+  config.mutable_learner()->set_final_learning_rate(0);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
   config.mutable_learner()->set_learning_rate_decay_updates(1000);
   EXPECT_EQ(OnlyError(config), "learner.final_learning_rate: must be > 0, got 0");
   config.mutable_learner()->set_final_learning_rate(2e-3);

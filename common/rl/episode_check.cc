@@ -45,6 +45,7 @@ const char* EpisodeRejection(const proto::EpisodeRecord& r, const EpisodeLimits&
   if (r.unsafe_steps() < 0 || r.unsafe_steps() > r.steps()) return "unsafe_steps";
   if (!Within(r.final_position_error_m(), 0, 1e6)) return "final_position_error_m";
   if (!std::isfinite(r.max_health_signal()) || r.max_health_signal() < 0) return "max_health_signal";
+  if (!Within(r.epsilon(), 0, 1)) return "epsilon";
   if (!PrintableWithin(r.map(), limits.max_name_chars)) return "map";
   if (!PrintableWithin(r.scenario(), limits.max_name_chars)) return "scenario";
   return nullptr;

@@ -78,6 +78,8 @@ TEST_F(EpisodeCheck, TheFieldsFoundForgedAreRejectedByName) {
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_unsafe_steps(241); }), "unsafe_steps");
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_final_position_error_m(std::nan("")); }),
                "final_position_error_m");
+  EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_epsilon(1.5); }), "epsilon");
+  EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_epsilon(std::nan("")); }), "epsilon");
 }
 
 }  // namespace
