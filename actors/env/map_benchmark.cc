@@ -61,7 +61,6 @@ bool RunMapBenchmark(const proto::ExperimentConfig& config, int loads, proto::Ma
     if (map == nullptr) break;
 
     auto start = Clock::now();
-    start = Clock::now();
     const sim::ClearanceGrid grid(map->geometry(), clearance, cell);
     grid_ms.push_back(MillisSince(start));
     start = Clock::now();
