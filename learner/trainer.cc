@@ -94,6 +94,7 @@ void Trainer::ApplyLearningRate() {
 }
 
 void Trainer::SetBudgetSpent(double share) {
+  if (share == budget_spent_) return;  // called before every update; it moves every 100 ms
   budget_spent_ = share;
   ApplyLearningRate();
 }

@@ -2,15 +2,11 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <random>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "common/config/provenance.h"
 #include "common/io/output_file.h"
@@ -64,20 +60,8 @@ bool CellRuleCache::Get(int index, const std::function<bool()>& compute) {
 
 bool CellRuleCache::Save(std::string* error) const {
   if (path_.empty() || !computed_) return true;
-  // Unique across containers too, whose pids repeat, when they share the directory.
-  std::random_device random;
-  const uint64_t nonce = (uint64_t{random()} << 32) | random();
-  const std::string temporary = fmt::format("{}.tmp.{:016x}", path_, nonce);
-  std::ofstream out(temporary, std::ios::binary);
-  out << header_;
-  out.write(reinterpret_cast<const char*>(cells_.data()), static_cast<std::streamsize>(cells_.size()));
-  out.close();
-  if (!out) {
-    std::remove(temporary.c_str());
-    *error = path_ + ": cannot write cache file";
-    return false;
-  }
-  return common::CommitFile(temporary, path_, error);
+  const std::string content = header_ + std::string(cells_.begin(), cells_.end());
+  return common::WriteFileAtomically(path_, content, error, common::UniqueTemporaryPathFor(path_));
 }
 
 std::string CacheDirectory() {

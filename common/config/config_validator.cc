@@ -301,8 +301,7 @@ void ValidateLearner(const proto::LearnerOptions& o, const Rules& r) {
   r.AtLeast("publish_weights_every", o.publish_weights_every(), 1);
   r.Positive("checkpoint_period_s", o.checkpoint_period_s());
   r.AtLeast("learning_rate_decay_updates", o.learning_rate_decay_updates(), 0);
-  if (o.learning_rate_decay_budget() < 0 || o.learning_rate_decay_budget() > 1)
-    r.Fail("learning_rate_decay_budget", fmt::format("must be in [0, 1], got {}", o.learning_rate_decay_budget()));
+  r.Closed("learning_rate_decay_budget", o.learning_rate_decay_budget(), 0, 1);
   if (o.learning_rate_decay_updates() > 0 && o.learning_rate_decay_budget() > 0)
     r.Fail("learning_rate_decay_budget", "set it or learning_rate_decay_updates, not both");
   if (o.learning_rate_decay_updates() > 0 || o.learning_rate_decay_budget() > 0) {

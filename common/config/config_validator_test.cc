@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/config/experiment_config.h"
 
 namespace lsnav::common {
@@ -60,6 +62,10 @@ TEST(ConfigValidator, AnAnnealedLearningRateNeedsAPositiveFinalRateNoLargerThanT
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
   config.mutable_learner()->set_learning_rate_decay_budget(1.5);
   EXPECT_EQ(OnlyError(config), "learner.learning_rate_decay_budget: must be in [0, 1], got 1.5");
+  config.mutable_learner()->set_learning_rate_decay_budget(std::nan(""));
+  const std::vector<std::string> errors = ValidateExperimentConfig(config);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors.front(), "learner.learning_rate_decay_budget: must be finite, got nan");
   config.mutable_learner()->set_learning_rate_decay_budget(0);
   config.mutable_learner()->set_learning_rate_decay_updates(-1);
   EXPECT_EQ(OnlyError(config), "learner.learning_rate_decay_updates: must be >= 0, got -1");

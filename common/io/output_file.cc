@@ -5,8 +5,12 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <random>
+
+#include <fmt/format.h>
 
 namespace lsnav::common {
 
@@ -26,8 +30,15 @@ bool CommitFile(const std::string& temporary, const std::string& path, std::stri
   return true;
 }
 
-bool WriteFileAtomically(const std::string& path, const std::string& content, std::string* error) {
-  const std::string temporary = TemporaryPathFor(path);
+std::string UniqueTemporaryPathFor(const std::string& path) {
+  std::random_device random;
+  const uint64_t nonce = (uint64_t{random()} << 32) | random();
+  return fmt::format("{}.tmp.{:016x}", path, nonce);
+}
+
+bool WriteFileAtomically(const std::string& path, const std::string& content, std::string* error,
+                         const std::string& temporary_path) {
+  const std::string temporary = temporary_path.empty() ? TemporaryPathFor(path) : temporary_path;
   std::ofstream out(temporary, std::ios::binary);
   out << content;
   out.close();
