@@ -22,10 +22,19 @@ TEST(TrainInProcess, WritesARunDirectory) {
   const auto run = Execute(std::string(LSNAV_BIN) + " train --inprocess --map open_room --updates 30 --minutes 2 --out " +
                            out + " --set replay.min_size_to_sample=50 --set env.max_steps=50");  // episodes end within the short run
   ASSERT_EQ(run.exit_code, 0) << run.out;
-  for (const char* file :
-       {"config.textproto", "episodes.jsonl", "progress.csv", "checkpoint.pt", "model.pt", "curve.svg", "summary.json"}) {
+  for (const char* file : {"config.textproto", "episodes.jsonl", "trajectories.jsonl", "progress.csv", "checkpoint.pt",
+                           "model.pt", "curve.svg", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
   }
+  // Every 10th episode's trajectory, one JSON object a line.
+  std::ifstream trajectories(out + "/trajectories.jsonl");
+  int trajectory_lines = 0;
+  for (std::string line; std::getline(trajectories, line); ++trajectory_lines) {
+    lsnav::proto::Trajectory trajectory;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(line, &trajectory).ok()) << line;
+    EXPECT_GT(trajectory.true_poses_size(), 0);
+  }
+  EXPECT_GT(trajectory_lines, 0);
   std::stringstream text;
   text << std::ifstream(out + "/summary.json").rdbuf();
   lsnav::proto::TrainingSummary summary;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <memory>
 #include <thread>
 
 #include "actors/actor/actor_loop.h"
@@ -19,13 +20,16 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
                           proto::TrainingSummary* summary, std::string* error) {
   const auto map = actors::env::NavMap::Load(config.simulator().map(), config, error);
   if (map == nullptr) return false;
-  InProcessLink link(out_dir + "/trajectories.jsonl", kTrajectoryEvery);
+  // The link opens trajectories.jsonl, so it comes after Open has made the directory;
+  // the weights reach it only from Start() on.
+  std::unique_ptr<InProcessLink> link;
   auto run = learner::TrainingRun::Open(
-      config, out_dir, false, [&link](uint64_t version, const std::vector<float>& w) { link.Publish(version, w); },
+      config, out_dir, false, [&link](uint64_t version, const std::vector<float>& w) { link->Publish(version, w); },
       error);
   if (run == nullptr) return false;
-  link.set_run(run.get());
-  actors::ActorLoop actor(config, map, actors::ActorIdentity{}, &link, &link);
+  link = std::make_unique<InProcessLink>(out_dir + "/trajectories.jsonl", kTrajectoryEvery);
+  link->set_run(run.get());
+  actors::ActorLoop actor(config, map, actors::ActorIdentity{}, link.get(), link.get());
   std::atomic<bool> actor_stop{false};
   std::string actor_error;
   run->Start();
