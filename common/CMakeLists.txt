@@ -12,6 +12,7 @@ add_library(lsnav_common STATIC
   io/output_file.cc
   logging/process_logger.cc
   math/statistics.cc
+  nn/beam_encoding.cc
   nn/eigen_q_network.cc
   rl/sequence_builder.cc
   rl/episode_check.cc
@@ -56,6 +57,6 @@ lsnav_add_test(common_test
   SOURCES config/config_override_test.cc config/config_validator_test.cc
           config/experiment_config_test.cc config/message_sanity_test.cc config/provenance_test.cc config/security_keys_test.cc
           config/text_proto_file_test.cc
-          io/output_file_test.cc math/statistics_test.cc rl/sequence_builder_test.cc rl/episode_check_test.cc rl/sequence_check_test.cc
+          io/output_file_test.cc math/statistics_test.cc nn/beam_encoding_test.cc rl/sequence_builder_test.cc rl/episode_check_test.cc rl/sequence_check_test.cc
           plot/line_chart_test.cc peers/credit_ledger_test.cc peers/pending_episodes_test.cc peers/session_tracker_test.cc peers/weights_follower_test.cc
   LIBS lsnav_common LABELS sanitize)

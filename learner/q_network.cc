@@ -1,11 +1,12 @@
 #include "learner/q_network.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 namespace lsnav::learner {
 
-QNetworkImpl::QNetworkImpl(const proto::NetworkOptions& options) : options_(options) {
+QNetworkImpl::QNetworkImpl(const proto::NetworkOptions& options) : options_(options), encoding_(options) {
   int64_t width = options.input_size();
   if (options.recurrent()) {
     lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(width, options.lstm_hidden_size())));
@@ -25,7 +26,7 @@ QNetworkImpl::State QNetworkImpl::InitialState(int64_t batch) const {
 
 std::tuple<torch::Tensor, QNetworkImpl::State> QNetworkImpl::forward(const torch::Tensor& observations,
                                                                       const State& state) {
-  torch::Tensor x = observations;
+  torch::Tensor x = EncodeBeams(observations);
   State next = state;
   if (options_.recurrent()) {
     auto [out, hc] = lstm_->forward(x, state);
@@ -34,6 +35,14 @@ std::tuple<torch::Tensor, QNetworkImpl::State> QNetworkImpl::forward(const torch
   }
   for (auto& layer : dense_) x = torch::relu(layer->forward(x));
   return {output_->forward(x), next};
+}
+
+torch::Tensor QNetworkImpl::EncodeBeams(const torch::Tensor& observations) const {
+  if (encoding_.identity()) return observations;
+  constexpr float kDecades = common::BeamEncoding::kLogDecades;
+  const int64_t beams = encoding_.num_beams();
+  const torch::Tensor logs = observations.narrow(-1, 0, beams).clamp_min(std::exp(-kDecades)).log() / kDecades + 1;
+  return torch::cat({logs, observations.narrow(-1, beams, observations.size(-1) - beams)}, -1);
 }
 
 std::vector<std::pair<std::string, torch::Tensor>> QNetworkImpl::LayoutTensors() const {

@@ -5,12 +5,13 @@
 #include <tuple>
 #include <vector>
 
+#include "common/nn/beam_encoding.h"
 #include "common/nn/network_layout.h"
 #include "lsnav/proto/config.pb.h"
 
 namespace lsnav::learner {
 
-// The paper's Fig. 4 Q-network in libtorch: input -> one LSTM cell -> ReLU dense layers
+// The paper's Fig. 4 Q-network in libtorch: input (beams encoded) -> one LSTM cell -> ReLU dense layers
 // -> one Q-value per action (network.recurrent: false drops the LSTM). Its parameters map
 // one-to-one onto common::NetworkLayout, which the actors' Eigen copy reads.
 class QNetworkImpl : public torch::nn::Module {
@@ -28,9 +29,12 @@ class QNetworkImpl : public torch::nn::Module {
   void FromFlat(const common::NetworkLayout& layout, const std::vector<float>& flat);
 
  private:
+  // network.beam_encoding, as common::BeamEncoding applies it in the actors.
+  torch::Tensor EncodeBeams(const torch::Tensor& observations) const;
   std::vector<std::pair<std::string, torch::Tensor>> LayoutTensors() const;
 
   proto::NetworkOptions options_;
+  common::BeamEncoding encoding_;
   torch::nn::LSTM lstm_{nullptr};
   std::vector<torch::nn::Linear> dense_;
   torch::nn::Linear output_{nullptr};

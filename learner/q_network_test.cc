@@ -10,18 +10,19 @@
 namespace lsnav::learner {
 namespace {
 
-proto::NetworkOptions Options(bool recurrent) {
+proto::NetworkOptions Options(bool recurrent, proto::BeamEncoding encoding = proto::LINEAR_RANGE) {
   proto::ExperimentConfig config;
   std::string error;
   EXPECT_TRUE(common::LoadExperimentConfig(common::kDefaultConfigPath, {}, &config, &error)) << error;
   config.mutable_network()->set_recurrent(recurrent);
+  config.mutable_network()->set_beam_encoding(encoding);
   return config.network();
 }
 
 // Max |Q_eigen - Q_torch| over a random 100-step sequence.
-double MaxDifference(bool recurrent) {
+double MaxDifference(bool recurrent, proto::BeamEncoding encoding = proto::LINEAR_RANGE) {
   torch::manual_seed(3);
-  const proto::NetworkOptions options = Options(recurrent);
+  const proto::NetworkOptions options = Options(recurrent, encoding);
   QNetwork model(options);
   const common::NetworkLayout layout(options);
   const common::EigenQNetwork eigen(layout, model->ToFlat(layout));
@@ -47,6 +48,29 @@ TEST(QNetwork, EigenMatchesLibtorchRecurrent) { EXPECT_LE(MaxDifference(true), 1
 
 TEST(QNetwork, EigenMatchesLibtorchMlp) { EXPECT_LE(MaxDifference(false), 1e-5); }
 
+TEST(QNetwork, EigenMatchesLibtorchWithLogRanges) {
+  EXPECT_LE(MaxDifference(true, proto::LOG_RANGE), 1e-5);
+  EXPECT_LE(MaxDifference(false, proto::LOG_RANGE), 1e-5);
+}
+
+TEST(QNetwork, TheBeamEncodingChangesWhatTheSameWeightsCompute) {
+  const proto::NetworkOptions linear = Options(true), log = Options(true, proto::LOG_RANGE);
+  torch::manual_seed(4);
+  QNetwork a(linear);
+  QNetwork b(log);
+  b->FromFlat(common::NetworkLayout(log), a->ToFlat(common::NetworkLayout(linear)));
+  torch::NoGradGuard no_grad;
+  torch::Tensor observations = torch::rand({10, 2, linear.input_size()});
+  const auto [qa, sa] = a->forward(observations, a->InitialState(2));
+  const auto [qb, sb] = b->forward(observations, b->InitialState(2));
+  EXPECT_GT((qa - qb).abs().max().item<float>(), 1e-3);
+  // Only the beams are encoded: with every beam at the maximum range both read 1.
+  observations.narrow(-1, 0, linear.input_size() - 2).fill_(1.0f);
+  const auto [qa1, sa1] = a->forward(observations, a->InitialState(2));
+  const auto [qb1, sb1] = b->forward(observations, b->InitialState(2));
+  EXPECT_LE((qa1 - qb1).abs().max().item<float>(), 1e-6);
+}
+
 TEST(QNetwork, FlatWeightsRoundTrip) {
   const proto::NetworkOptions options = Options(true);
   const common::NetworkLayout layout(options);
@@ -61,7 +85,7 @@ TEST(QNetwork, FlatWeightsRoundTrip) {
   EXPECT_EQ(layout.num_floats(), 4 * 128 * (74 + 128) + 8 * 128 + 128 * 128 + 128 + 64 * 128 + 64 + 5 * 64 + 5);
 }
 
-TEST(NetworkLayout, HashDependsOnShapes) {
+TEST(NetworkLayout, HashDependsOnShapesAndBeamEncoding) {
   proto::NetworkOptions options = Options(true);
   const uint64_t paper = common::NetworkLayout(options).hash();
   EXPECT_EQ(paper, common::NetworkLayout(options).hash());
@@ -69,6 +93,10 @@ TEST(NetworkLayout, HashDependsOnShapes) {
   EXPECT_NE(paper, common::NetworkLayout(options).hash());
   options = Options(false);
   EXPECT_NE(paper, common::NetworkLayout(options).hash());
+  // The same shapes read with another encoding are another network; the paper's
+  // encoding leaves the hash of every older checkpoint as it was.
+  EXPECT_NE(paper, common::NetworkLayout(Options(true, proto::LOG_RANGE)).hash());
+  EXPECT_EQ(paper, common::NetworkLayout(Options(true, proto::LINEAR_RANGE)).hash());
 }
 
 }  // namespace

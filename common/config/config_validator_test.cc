@@ -168,6 +168,10 @@ TEST(ConfigValidator, RangesAndEnums) {
   EXPECT_EQ(errors[0], "replay.burn_in: must be < replay.sequence_length (40), got 40");
 
   config = PaperConfig();
+  config.mutable_network()->set_beam_encoding(static_cast<proto::BeamEncoding>(7));  // from a damaged checkpoint
+  EXPECT_EQ(OnlyError(config), "network.beam_encoding: must be one of LINEAR_RANGE, LOG_RANGE, got 7");
+
+  config = PaperConfig();
   config.mutable_localisation()->mutable_scan_matcher()->set_p_occupied(0.4);
   EXPECT_EQ(OnlyError(config), "localisation.scan_matcher.p_occupied: must be in (0.5, 1), got 0.4");
 

@@ -18,7 +18,8 @@ Eigen::VectorXf EigenQNetwork::Vector(const NetworkLayout& layout, const std::ve
 }
 
 EigenQNetwork::EigenQNetwork(const NetworkLayout& layout, const std::vector<float>& weights)
-    : recurrent_(layout.options().recurrent()),
+    : encoding_(layout.options()),
+      recurrent_(layout.options().recurrent()),
       input_size_(layout.options().input_size()),
       hidden_(layout.options().lstm_hidden_size()) {
   if (recurrent_) {
@@ -50,6 +51,7 @@ void EigenQNetwork::Forward(const float* observation, LstmState* state, float* q
   if (recurrent_) {
     const int h = hidden_;
     input_.head(input_size_) = x;
+    encoding_.Apply(input_.head(input_size_));
     input_.tail(h) = state->h;
     gates_.noalias() = w_lstm_ * input_;
     gates_ += b_lstm_;
@@ -60,8 +62,12 @@ void EigenQNetwork::Forward(const float* observation, LstmState* state, float* q
     state->h.array() = gate(3) * state->c.array().tanh();
     activation = &state->h;
   }
-  const Eigen::VectorXf input = recurrent_ ? Eigen::VectorXf() : Eigen::VectorXf(x);
-  if (!recurrent_) activation = &input;
+  Eigen::VectorXf input;
+  if (!recurrent_) {
+    input = x;
+    encoding_.Apply(input);
+    activation = &input;
+  }
   for (size_t i = 0; i < dense_w_.size(); ++i) {
     activations_[i].noalias() = dense_w_[i] * *activation;
     activations_[i] = (activations_[i] + dense_b_[i]).cwiseMax(0.0f);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "common/nn/beam_encoding.h"
 #include "common/nn/network_layout.h"
 
 namespace lsnav::common {
@@ -16,7 +17,7 @@ struct LstmState {
 
 // Q-values from a flat weight array with Eigen only, for the actors, which never link
 // libtorch. Computes exactly what the learner's libtorch model does: LSTM, ReLU dense
-// layers, linear output. Not thread-safe, const or not: Forward() reuses scratch buffers
+// layers, linear output, after the same fixed beam encoding. Not thread-safe, const or not: Forward() reuses scratch buffers
 // so that it allocates nothing, so each thread needs a network of its own.
 class EigenQNetwork {
  public:
@@ -33,6 +34,7 @@ class EigenQNetwork {
   RowMatrix Matrix(const NetworkLayout& layout, const std::vector<float>& w, const char* name) const;
   Eigen::VectorXf Vector(const NetworkLayout& layout, const std::vector<float>& w, const char* name) const;
 
+  BeamEncoding encoding_;
   bool recurrent_;
   int input_size_;
   int hidden_;

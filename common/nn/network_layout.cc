@@ -37,6 +37,12 @@ NetworkLayout::NetworkLayout(const proto::NetworkOptions& options) : options_(op
     hash_ = Fnv1a(hash_, &b.rows, sizeof(b.rows));
     hash_ = Fnv1a(hash_, &b.cols, sizeof(b.cols));
   }
+  // The encoding changes what the weights mean, not their shapes; mixed in only when it is
+  // not the paper's, so that every checkpoint made before it existed keeps its hash.
+  if (options.beam_encoding() != proto::LINEAR_RANGE) {
+    const int32_t encoding = options.beam_encoding();
+    hash_ = Fnv1a(hash_, &encoding, sizeof(encoding));
+  }
 }
 
 void NetworkLayout::Add(const std::string& name, int rows, int cols) {

@@ -31,7 +31,7 @@ class NetworkLayout {
   // The block with this name; aborts if there is none (a programming error).
   const Block& block(const std::string& name) const;
   int64_t num_floats() const { return num_floats_; }
-  // FNV-1a over the version, names and shapes: two layouts with the same hash interpret
+  // FNV-1a over the version, names, shapes and beam encoding: two layouts with the same hash interpret
   // the same flat array the same way.
   uint64_t hash() const { return hash_; }
   const proto::NetworkOptions& options() const { return options_; }
