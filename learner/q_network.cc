@@ -39,9 +39,9 @@ std::tuple<torch::Tensor, QNetworkImpl::State> QNetworkImpl::forward(const torch
 
 torch::Tensor QNetworkImpl::EncodeBeams(const torch::Tensor& observations) const {
   if (encoding_.identity()) return observations;
-  constexpr float kDecades = common::BeamEncoding::kLogDecades;
+  constexpr float kSpan = common::BeamEncoding::kLogSpan;
   const int64_t beams = encoding_.num_beams();
-  const torch::Tensor logs = observations.narrow(-1, 0, beams).clamp_min(std::exp(-kDecades)).log() / kDecades + 1;
+  const torch::Tensor logs = observations.narrow(-1, 0, beams).clamp_min(std::exp(-kSpan)).log() / kSpan + 1;
   return torch::cat({logs, observations.narrow(-1, beams, observations.size(-1) - beams)}, -1);
 }
 

@@ -9,8 +9,8 @@ BeamEncoding::BeamEncoding(const proto::NetworkOptions& options)
     : encoding_(options.beam_encoding()), num_beams_(std::max(0, options.input_size() - 2)) {}
 
 float BeamEncoding::LogRange(float x) {
-  static const float floor = std::exp(-kLogDecades);
-  return 1.0f + std::log(std::max(x, floor)) / kLogDecades;
+  static const float floor = std::exp(-kLogSpan);
+  return 1.0f + std::log(std::max(x, floor)) / kLogSpan;
 }
 
 void BeamEncoding::Apply(Eigen::Ref<Eigen::VectorXf> observation) const {

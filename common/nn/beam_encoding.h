@@ -10,8 +10,8 @@ namespace lsnav::common {
 // model and the actors' Eigen copy so that both read a beam the same way.
 class BeamEncoding {
  public:
-  // LOG_RANGE clamps at e^-kLogDecades: 6 cm of a 3.5 m lidar, below its 12 cm minimum.
-  static constexpr float kLogDecades = 4.0f;
+  // LOG_RANGE clamps at e^-kLogSpan: 6 cm of a 3.5 m lidar, below its 12 cm minimum.
+  static constexpr float kLogSpan = 4.0f;
 
   explicit BeamEncoding(const proto::NetworkOptions& options);
 
