@@ -11,8 +11,8 @@
 
 namespace lsnav::learner {
 
-// The paper's Fig. 4 Q-network in libtorch: input (beams encoded) -> one LSTM cell -> ReLU dense layers
-// -> one Q-value per action (network.recurrent: false drops the LSTM). Its parameters map
+// The paper's Fig. 4 Q-network in libtorch: input (beams encoded) -> one LSTM cell -> ReLU
+// dense layers -> one Q-value per action (network.recurrent: false drops the LSTM). Its parameters map
 // one-to-one onto common::NetworkLayout, which the actors' Eigen copy reads.
 class QNetworkImpl : public torch::nn::Module {
  public:
