@@ -30,7 +30,7 @@ TEST(Calibrate, TheShippedDetectorIsQuietOnOrdinaryTravelAndCatchesDriftInTime) 
   EXPECT_GT(report.configured().stretches(), 50);
   EXPECT_LE(report.configured().false_alarms_per_100m(), 1.0);
   EXPECT_GE(report.configured().caught_in_time(), 0.85);
-  ASSERT_EQ(report.candidates_size(), 6);
+  ASSERT_EQ(report.candidates_size(), 10);
   for (const auto& c : report.candidates()) {
     EXPECT_GT(c.roc_auc(), 0.5) << c.name();  // reported for every candidate
   }

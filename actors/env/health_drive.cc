@@ -78,7 +78,7 @@ bool DriveScripted(const proto::ExperimentConfig& config, const std::string& map
                    Recorder* recorder, std::string* error) {
   int current = -1;
   const bool ok = slam::DriveLocalisation(
-      config, map_name, o.trajectories, o.seed, o.give_up_error_m, kScriptedMaxSteps, slam::LocaliserInstruments{true, false},
+      config, map_name, o.trajectories, o.seed, o.give_up_error_m, kScriptedMaxSteps, slam::LocaliserInstruments{true, false, true},
       [&](const sim::MapGeometry&, const slam::DriveStep& step) {
         if (step.trajectory != current) {
           current = step.trajectory;
@@ -93,7 +93,8 @@ bool DriveScripted(const proto::ExperimentConfig& config, const std::string& map
 
 bool DrivePolicy(const proto::ExperimentConfig& config, const std::shared_ptr<const NavMap>& map, Policy* policy,
                  const HealthDriveOptions& o, uint64_t seed, Recorder* recorder) {
-  NavEnv env(config, map, seed, slam::LocaliserInstruments{true, false});  // the candidates need both models
+  // The candidates need both covariance models and the odometry.
+  NavEnv env(config, map, seed, slam::LocaliserInstruments{true, false, true});
   bool new_trajectory = false;
   env.set_scan_observer([&](const common::Pose2& truth, const slam::LocalisationEstimate& estimate) {
     if (new_trajectory) recorder->Begin(truth);
@@ -123,8 +124,20 @@ std::vector<HealthCandidate> StandardCandidates(const proto::LostDetectorOptions
     d.set_signal(signal);
     d.set_persistence_k(k);
     d.set_persistence_n(n);
+    d.set_odometry_gate_m(0);  // each candidate is one signal; the gated one says so
     if (q > 0) d.set_process_noise_m2_per_m(q);
     return HealthCandidate{name, model, d};
+  };
+  auto gated = [&](const std::string& name, double q, double gate_m, int window_scans) {
+    HealthCandidate c = make(name, proto::POINT_TO_LINE, proto::FILTERED_WORST_STD, 1, 1, q);
+    c.detector.set_odometry_gate_m(gate_m);
+    c.detector.set_odometry_window_scans(window_scans);
+    return c;
+  };
+  auto disagreement = [&](const std::string& name, int window_scans) {
+    HealthCandidate c = make(name, proto::POINT_TO_LINE, proto::ODOMETRY_DISAGREEMENT, 1, 1, 0);
+    c.detector.set_odometry_window_scans(window_scans);
+    return c;
   };
   return {
       make("det_c_point_to_line", proto::POINT_TO_LINE, proto::DET_C, 1, 1, 0),
@@ -133,6 +146,10 @@ std::vector<HealthCandidate> StandardCandidates(const proto::LostDetectorOptions
       make("worst_std_3_of_5", proto::POINT_TO_LINE, proto::WORST_STD, 3, 5, 0),
       make("filter_q1e-3", proto::POINT_TO_LINE, proto::FILTERED_WORST_STD, 1, 1, 1e-3),
       make("filter_q1e-2", proto::POINT_TO_LINE, proto::FILTERED_WORST_STD, 1, 1, 1e-2),
+      gated("filter_q1e-3_gated_1cm_10", 1e-3, 0.01, 10),
+      disagreement("odometry_10", 10),
+      disagreement("odometry_25", 25),
+      disagreement("odometry_50", 50),
   };
 }
 

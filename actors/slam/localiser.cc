@@ -15,8 +15,10 @@ Localiser::Localiser(const proto::LocalisationOptions& options, const proto::Lid
       instruments_(instruments),
       needs_point_to_line_(options.covariance_model() == proto::POINT_TO_LINE ||
                            options.unobserved_direction_std_m() > 0 || instruments.both_covariance_models),
-      needs_odometry_(options.odometry_prior() ||
-                      options.lost_detector().process_noise_source() == proto::WHEEL_ODOMETRY),
+      needs_odometry_(options.odometry_prior() || instruments.odometry ||
+                      options.lost_detector().process_noise_source() == proto::WHEEL_ODOMETRY ||
+                      options.lost_detector().signal() == proto::ODOMETRY_DISAGREEMENT ||
+                      options.lost_detector().odometry_gate_m() > 0),
       matcher_(options.scan_matcher()),
       detector_(options.lost_detector(), options.sigma_m()),
       rng_(seed),
@@ -81,7 +83,8 @@ LocalisationEstimate Localiser::Update(const std::vector<float>& scan, const com
   estimate_ = match.pose;
   last_true_pose_ = true_pose;
   const OdometryStep step =
-      odometry ? OdometryStep{odometry->body_delta.norm(), std::abs(odometry->turn)} : OdometryStep{};
+      odometry ? OdometryStep{odometry->body_delta.norm(), std::abs(odometry->turn), odometry->body_delta}
+               : OdometryStep{};
   const LocalisationEstimate estimate = Estimate(match, true_pose, step);
   const auto t2 = now();
   map_updated_ = matcher_.MaybeUpdateMap(points_, estimate_);

@@ -18,6 +18,9 @@ namespace lsnav::actors::slam {
 struct LocaliserInstruments {
   bool both_covariance_models = false;  // fill LocalisationEstimate::models
   bool timing = false;                  // fill last_timing() (four clock reads per scan)
+  // Read wheel odometry on every scan, into LocalisationEstimate::odometry, even where
+  // the config needs none: detectors compared beside the configured one may.
+  bool odometry = false;
 };
 
 // Where the last Update()'s time went, in microseconds.
@@ -42,7 +45,7 @@ struct LocalisationEstimate {
   double health_score;
   bool lost;
   int num_points;                 // returns the matcher used
-  OdometryStep odometry;          // the wheel odometry read for this scan (zero if none was needed)
+  OdometryStep odometry;          // the wheel odometry read for this scan (zero if none was read)
 };
 
 // The robot's only pose estimate: the scan matcher run on every raw scan, plus eq. 7's
@@ -59,7 +62,8 @@ class Localiser {
   LocalisationEstimate Reset(const common::Pose2& spawn, const std::vector<float>& scan);
 
   // The next raw scan. `true_pose` is read only to simulate wheel odometry (for
-  // odometry_prior and the detector's WHEEL_ODOMETRY process noise) and by the
+  // odometry_prior, the detector's WHEEL_ODOMETRY process noise or its
+  // ODOMETRY_DISAGREEMENT signal) and by the
   // GROUND_TRUTH source; the matcher never sees it.
   LocalisationEstimate Update(const std::vector<float>& scan, const common::Pose2& true_pose);
 
@@ -90,7 +94,7 @@ class Localiser {
   const proto::LidarOptions lidar_;
   const LocaliserInstruments instruments_;
   const bool needs_point_to_line_;  // for the covariance, the remapping or a comparison
-  const bool needs_odometry_;       // for the prior or the detector's process noise
+  const bool needs_odometry_;       // for the prior, the detector or an instrument
   ScanMatcher matcher_;
   LostDetector detector_;
   std::mt19937_64 rng_;

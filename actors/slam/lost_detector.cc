@@ -27,7 +27,8 @@ double WorstPositionStd(const Eigen::Matrix3d& covariance) {
 LostDetector::LostDetector(const proto::LostDetectorOptions& options, double sigma)
     : options_(options),
       sigma2_(sigma * sigma),
-      window_(static_cast<size_t>(std::max(1, options.persistence_n())), 0.0) {
+      window_(static_cast<size_t>(std::max(1, options.persistence_n())), 0.0),
+      strays_(static_cast<size_t>(std::max(1, options.odometry_window_scans())), Eigen::Vector2d::Zero()) {
   Reset({});
 }
 
@@ -35,10 +36,13 @@ void LostDetector::Reset(const common::Pose2& spawn) {
   filter_covariance_ = options_.initial_variance() * Eigen::Matrix3d::Identity();
   last_estimate_ = spawn;
   std::fill(window_.begin(), window_.end(), 0.0);
+  std::fill(strays_.begin(), strays_.end(), Eigen::Vector2d::Zero());
+  next_stray_ = 0;
   next_ = 0;
   filled_ = 0;
   signal_ = 0;
   score_ = 0;
+  disagreement_ = 0;
 }
 
 double LostDetector::ScanSignal(const PoseCovariance& scan) {
@@ -55,6 +59,20 @@ double LostDetector::ScanSignal(const PoseCovariance& scan) {
   }
 }
 
+double LostDetector::OdometryDisagreement(const common::Pose2& estimate, const OdometryStep& odometry) {
+  // The odometry's step is turned into the world by the estimated heading it started
+  // from: a corridor weakens the estimate's position along it, rarely its heading, so
+  // the heading carries the odometry and the positions are compared.
+  const double c = std::cos(last_estimate_.theta), s = std::sin(last_estimate_.theta);
+  const Eigen::Vector2d& b = odometry.body_delta;
+  const Eigen::Vector2d odometry_world(c * b.x() - s * b.y(), s * b.x() + c * b.y());
+  strays_[next_stray_] = odometry_world - (estimate.position() - last_estimate_.position());
+  next_stray_ = (next_stray_ + 1) % strays_.size();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& stray : strays_) sum += stray;
+  return sum.norm();
+}
+
 void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estimate, const OdometryStep& odometry) {
   if (options_.signal() == proto::FILTERED_WORST_STD) {
     const bool by_odometry = options_.process_noise_source() == proto::WHEEL_ODOMETRY;
@@ -67,8 +85,10 @@ void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estim
                                                      options_.process_noise_m2_per_m() * moved + floor,
                                                      options_.process_noise_rad2_per_rad() * turned + floor);
   }
+  const bool by_disagreement = options_.signal() == proto::ODOMETRY_DISAGREEMENT;
+  if (by_disagreement || options_.odometry_gate_m() > 0) disagreement_ = OdometryDisagreement(estimate, odometry);
+  signal_ = by_disagreement ? disagreement_ : ScanSignal(scan);
   last_estimate_ = estimate;
-  signal_ = ScanSignal(scan);
   if (!std::isfinite(signal_)) signal_ = std::numeric_limits<double>::max();
 
   window_[next_] = signal_;
@@ -85,6 +105,7 @@ void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estim
                      std::greater<>());
     score_ = scratch_[k - 1];
   }
+  if (options_.odometry_gate_m() > 0 && disagreement_ < options_.odometry_gate_m()) score_ = 0;
 }
 
 }  // namespace lsnav::actors::slam

@@ -14,6 +14,7 @@ namespace lsnav::actors::slam {
 struct OdometryStep {
   double distance_m = 0;
   double turn_rad = 0;  // absolute
+  Eigen::Vector2d body_delta = Eigen::Vector2d::Zero();  // metres, in the robot frame of the last scan
 };
 
 // The one place that decides LOST (eq. 8's det C >= th, generalised). It turns each
@@ -39,27 +40,36 @@ class LostDetector {
   // The configured signal of the last scan, before persistence, in its own unit.
   double signal() const { return signal_; }
   // The score compared with the threshold: the persistence_k-th highest signal of the
-  // last persistence_n scans (the signal itself with 1 of 1). score >= threshold is
-  // exactly "at least k of the last n scans at or above the threshold", so a sweep over
-  // thresholds of this one number gives the detector's whole ROC.
+  // last persistence_n scans (the signal itself with 1 of 1), or 0 while the odometry
+  // gate is closed. score >= threshold is exactly "at least k of the last n scans at or
+  // above the threshold, with the gate open", so a sweep over thresholds of this one
+  // number gives the detector's whole ROC at its gate.
   double score() const { return score_; }
+  // How far (metres) the estimate's motion over the last odometry_window_scans scans has
+  // strayed from the wheel odometry's; 0 unless the signal or the gate needs it.
+  double odometry_disagreement() const { return disagreement_; }
   bool lost() const { return score_ >= options_.threshold(); }
 
   const proto::LostDetectorOptions& options() const { return options_; }
 
  private:
   double ScanSignal(const PoseCovariance& scan);
+  // ODOMETRY_DISAGREEMENT: this scan's stray added to the window's, the oldest dropped.
+  double OdometryDisagreement(const common::Pose2& estimate, const OdometryStep& odometry);
 
   const proto::LostDetectorOptions options_;
   const double sigma2_;
   Eigen::Matrix3d filter_covariance_;
   common::Pose2 last_estimate_;
   std::vector<double> window_;  // the last persistence_n signals, a ring
+  std::vector<Eigen::Vector2d> strays_;  // the last odometry_window_scans strays, a ring
+  size_t next_stray_ = 0;
   std::vector<double> scratch_;
   size_t next_ = 0;
   size_t filled_ = 0;
   double signal_ = 0;
   double score_ = 0;
+  double disagreement_ = 0;
 };
 
 // sqrt of the largest eigenvalue of a covariance's 2x2 translation block (metres).

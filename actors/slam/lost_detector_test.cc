@@ -143,6 +143,83 @@ TEST(LostDetector, WithWheelOdometryTheEstimatesOwnJumpsAddNoProcessNoise) {
   EXPECT_FALSE(filter.lost());
 }
 
+proto::LostDetectorOptions Disagreement(double threshold, int window_scans) {
+  proto::LostDetectorOptions o = Options(proto::ODOMETRY_DISAGREEMENT, threshold);
+  o.set_odometry_window_scans(window_scans);
+  return o;
+}
+
+// The wheels' step of 2 cm straight ahead, as the Localiser reports it.
+OdometryStep Forward() { return {0.02, 0.0, Eigen::Vector2d(0.02, 0.0)}; }
+
+TEST(LostDetector, OdometryDisagreementIsZeroWhileTheEstimateFollowsTheWheels) {
+  LostDetector detector(Disagreement(0.03, 5), kSigma);
+  // Heading 0.5 rad: the body step is turned into the world by the estimated heading.
+  common::Pose2 estimate{1.0, 2.0, 0.5};
+  detector.Reset(estimate);
+  for (int i = 0; i < 20; ++i) {
+    estimate.x += 0.02 * std::cos(0.5);
+    estimate.y += 0.02 * std::sin(0.5);
+    detector.Update(Scan(CorridorHessian()), estimate, Forward());
+    EXPECT_LT(detector.signal(), 1e-12) << i;
+  }
+  EXPECT_FALSE(detector.lost());  // a weak Hessian alone is not a slide
+}
+
+TEST(LostDetector, OdometryDisagreementGrowsWhileTheEstimateStallsAndForgetsBeyondItsWindow) {
+  LostDetector detector(Disagreement(0.05, 5), kSigma);
+  common::Pose2 estimate;
+  detector.Reset(estimate);
+  // The estimate stalls along a corridor while the wheels go on: 2 cm of stray a scan.
+  for (int i = 1; i <= 8; ++i) {
+    detector.Update(Scan(RoomHessian()), estimate, Forward());
+    EXPECT_NEAR(detector.signal(), 0.02 * std::min(i, 5), 1e-12) << i;
+    EXPECT_EQ(detector.lost(), i >= 3) << i;
+  }
+  // It follows the wheels again: the stray already made stays in the estimate, but the
+  // signal measures the last 5 scans' slide, so it falls back.
+  for (int i = 1; i <= 5; ++i) {
+    estimate.x += 0.02;
+    detector.Update(Scan(RoomHessian()), estimate, Forward());
+    EXPECT_NEAR(detector.signal(), 0.02 * (5 - i), 1e-12) << i;
+  }
+  // Estimated motion the wheels never made counts as much as motion missed.
+  estimate.y += 0.07;
+  detector.Update(Scan(RoomHessian()), estimate, {});
+  EXPECT_NEAR(detector.signal(), 0.07, 1e-12);
+  EXPECT_TRUE(detector.lost());
+  detector.Reset(estimate);
+  EXPECT_EQ(detector.signal(), 0.0);
+}
+
+TEST(LostDetector, TheOdometryGateIgnoresWeakGeometryTheEstimateTracksThrough) {
+  proto::LostDetectorOptions options = Options(proto::FILTERED_WORST_STD, 0.004);
+  options.set_odometry_gate_m(0.01);
+  options.set_odometry_window_scans(10);
+  LostDetector gated(options, kSigma);
+  LostDetector ungated(Options(proto::FILTERED_WORST_STD, 0.004), kSigma);
+  common::Pose2 estimate;
+  gated.Reset(estimate);
+  ungated.Reset(estimate);
+  // Along a corridor the filter's std grows past the threshold while the estimate still
+  // follows the wheels: the ungated detector fires, the gated one does not.
+  for (int i = 0; i < 40; ++i) {
+    estimate.x += 0.02;
+    gated.Update(Scan(CorridorHessian()), estimate, Forward());
+    ungated.Update(Scan(CorridorHessian()), estimate, Forward());
+  }
+  EXPECT_TRUE(ungated.lost());
+  EXPECT_GT(gated.signal(), 0.004);
+  EXPECT_FALSE(gated.lost());
+  EXPECT_EQ(gated.score(), 0.0);
+  // Then the estimate stalls: once it has strayed 1 cm from the wheels, LOST.
+  gated.Update(Scan(CorridorHessian()), estimate, {0.005, 0.0, Eigen::Vector2d(0.005, 0.0)});
+  EXPECT_FALSE(gated.lost());
+  gated.Update(Scan(CorridorHessian()), estimate, Forward());
+  EXPECT_NEAR(gated.odometry_disagreement(), 0.025, 1e-12);
+  EXPECT_TRUE(gated.lost());
+}
+
 TEST(LostDetector, ANonFiniteHessianGivesAHugeFiniteSignal) {
   LostDetector detector(Options(proto::WORST_STD, 0.01), kSigma);
   Eigen::Matrix3d nan = Eigen::Matrix3d::Constant(std::nan(""));

@@ -144,6 +144,10 @@ void ValidateLostDetector(const proto::LostDetectorOptions& o, const Rules& r) {
   r.NonNegative("process_noise_rad2_per_rad", o.process_noise_rad2_per_rad());
   r.NonNegative("process_noise_floor", o.process_noise_floor());
   if (o.signal() == proto::FILTERED_WORST_STD) r.Positive("initial_variance", o.initial_variance());
+  r.NonNegative("odometry_gate_m", o.odometry_gate_m());
+  if (o.signal() == proto::ODOMETRY_DISAGREEMENT || o.odometry_gate_m() > 0) {
+    r.Closed("odometry_window_scans", o.odometry_window_scans(), 1, 500);
+  }
 }
 
 void ValidateLocalisation(const proto::LocalisationOptions& o, const Rules& r) {

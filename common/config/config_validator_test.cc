@@ -172,6 +172,10 @@ TEST(ConfigValidator, RangesAndEnums) {
   EXPECT_EQ(OnlyError(config), "network.beam_encoding: must be one of LINEAR_RANGE, LOG_RANGE, got 7");
 
   config = PaperConfig();
+  config.mutable_localisation()->mutable_lost_detector()->set_signal(proto::ODOMETRY_DISAGREEMENT);
+  EXPECT_EQ(OnlyError(config), "localisation.lost_detector.odometry_window_scans: must be in [1, 500], got 0");
+
+  config = PaperConfig();
   config.mutable_localisation()->mutable_scan_matcher()->set_p_occupied(0.4);
   EXPECT_EQ(OnlyError(config), "localisation.scan_matcher.p_occupied: must be in (0.5, 1), got 0.4");
 
