@@ -111,8 +111,8 @@ TEST(ShippedModel, TheReadmesEvaluationCommandGivesTheReadmesFigures) {
   lsnav::proto::RolloutSummary s;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &s).ok()) << run.out;
   EXPECT_EQ(s.episodes(), 200);
-  EXPECT_EQ(std::lround(200 * s.rates().success()), 131);  // 65.5%
-  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 17);  // 8.5%: LOST 17, false arrivals 0
+  EXPECT_EQ(std::lround(200 * s.rates().success()), 128);  // 64.0%
+  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 19);  // 9.5%: LOST 19, false arrivals 0
   EXPECT_EQ(s.policy_commit(), "578a2e8260989078550311ca56ac24e2a33518b4");
 }
 

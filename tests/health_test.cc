@@ -61,9 +61,10 @@ TEST(Calibrate, TheCsvHoldsEveryScanWithEveryCandidatesScore) {
   ASSERT_EQ(run.exit_code, 0) << run.out;
   EXPECT_EQ(Execute("head -1 " + csv).out,
             "trajectory,travel_m,error_m,label,x,y,theta,in_unsafe,configured_score,det_c_point_to_line,"
-            "det_c_map_gradient,worst_std,worst_std_3_of_5,filter_q1e-3,filter_q1e-2\n");
+            "det_c_map_gradient,worst_std,worst_std_3_of_5,filter_q1e-3,filter_q1e-2,filter_q1e-3_gated,"
+            "odometry_10,odometry_25,odometry_50\n");
   // Every row as wide as the header, and more than a handful of scans.
-  EXPECT_EQ(Execute("awk -F, 'NF != 15' " + csv + " | wc -l").out, "0\n");
+  EXPECT_EQ(Execute("awk -F, 'NF != 19' " + csv + " | wc -l").out, "0\n");
   EXPECT_GT(std::stoi(Execute("wc -l < " + csv).out), 100);
 }
 

@@ -128,10 +128,12 @@ std::vector<HealthCandidate> StandardCandidates(const proto::LostDetectorOptions
     if (q > 0) d.set_process_noise_m2_per_m(q);
     return HealthCandidate{name, model, d};
   };
-  auto gated = [&](const std::string& name, double q, double gate_m, int window_scans) {
+  // The configured gate, or the shipped one's 2.5 cm over 25 scans where none is set.
+  const bool configured_gate = configured.odometry_gate_m() > 0;
+  auto gated = [&](const std::string& name, double q) {
     HealthCandidate c = make(name, proto::POINT_TO_LINE, proto::FILTERED_WORST_STD, 1, 1, q);
-    c.detector.set_odometry_gate_m(gate_m);
-    c.detector.set_odometry_window_scans(window_scans);
+    c.detector.set_odometry_gate_m(configured_gate ? configured.odometry_gate_m() : 0.025);
+    c.detector.set_odometry_window_scans(configured_gate ? configured.odometry_window_scans() : 25);
     return c;
   };
   auto disagreement = [&](const std::string& name, int window_scans) {
@@ -146,7 +148,7 @@ std::vector<HealthCandidate> StandardCandidates(const proto::LostDetectorOptions
       make("worst_std_3_of_5", proto::POINT_TO_LINE, proto::WORST_STD, 3, 5, 0),
       make("filter_q1e-3", proto::POINT_TO_LINE, proto::FILTERED_WORST_STD, 1, 1, 1e-3),
       make("filter_q1e-2", proto::POINT_TO_LINE, proto::FILTERED_WORST_STD, 1, 1, 1e-2),
-      gated("filter_q1e-3_gated_1cm_10", 1e-3, 0.01, 10),
+      gated("filter_q1e-3_gated", 1e-3),
       disagreement("odometry_10", 10),
       disagreement("odometry_25", 25),
       disagreement("odometry_50", 50),

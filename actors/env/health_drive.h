@@ -21,8 +21,8 @@ struct HealthCandidate {
 // The candidates of the localisation-health comparison: (a) single-scan det C from the
 // point-to-line and the map-gradient Hessian, (b) the worst-direction position std,
 // (c) that std held for 3 of 5 scans, (d) the information filter at two process noises,
-// (e) the filter gated by (f), and (f) the estimate's motion against wheel odometry's
-// over 10, 25 and 50 scans.
+// (e) the filter behind the configured odometry gate (2.5 cm over 25 scans if none is
+// set), and (f) the estimate's motion against wheel odometry's over 10, 25 and 50 scans.
 std::vector<HealthCandidate> StandardCandidates(const proto::LostDetectorOptions& configured);
 
 struct HealthDriveOptions {

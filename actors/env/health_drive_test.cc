@@ -20,12 +20,13 @@ void ExpectTheConfiguredFilterReproduced(proto::ProcessNoiseSource source) {
   ASSERT_TRUE(common::LoadExperimentConfig(common::kDefaultConfigPath, {}, &config, &error)) << error;
   proto::LostDetectorOptions& detector = *config.mutable_localisation()->mutable_lost_detector();
   ASSERT_EQ(detector.signal(), proto::FILTERED_WORST_STD);
-  ASSERT_EQ(detector.process_noise_m2_per_m(), 1e-3);  // the candidate "filter_q1e-3"
+  ASSERT_EQ(detector.process_noise_m2_per_m(), 1e-3);  // the candidate "filter_q1e-3_gated"
+  ASSERT_GT(detector.odometry_gate_m(), 0);             // at the configured gate
   detector.set_process_noise_source(source);
   const std::vector<HealthCandidate> candidates = StandardCandidates(detector);
   size_t same = candidates.size();
   for (size_t c = 0; c < candidates.size(); ++c) {
-    if (candidates[c].name == "filter_q1e-3") same = c;
+    if (candidates[c].name == "filter_q1e-3_gated") same = c;
   }
   ASSERT_LT(same, candidates.size());
 

@@ -59,7 +59,9 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
       room_mg.push_back(step.log10_det_map_gradient);
       room_pl.push_back(step.log10_det_point_to_line);
       // Near the mouth the corridor is already in view: early warnings, not the room.
-      if (step.mouth_distance > kMouthMargin) room_signal.push_back(step.health_score);
+      // The margins are the signal's: a gate that keeps the score at 0 in the room would
+      // make any threshold look clear of it.
+      if (step.mouth_distance > kMouthMargin) room_signal.push_back(step.health_signal);
       if (i >= kSettleSteps) room_errors.push_back(step.position_error);
       if (alarm && step.mouth_distance > kMouthMargin) ++false_alarms;
     }
@@ -67,7 +69,7 @@ void Summarise(const proto::ExperimentConfig& config, LocDemoRun* run) {
       feat_log.push_back(step.log10_det);
       feat_mg.push_back(step.log10_det_map_gradient);
       feat_pl.push_back(step.log10_det_point_to_line);
-      feat_signal.push_back(step.health_score);
+      feat_signal.push_back(step.health_signal);
       if (alarm) ++flagged;
     }
   }
@@ -143,6 +145,7 @@ bool RunLocDemo(const proto::ExperimentConfig& config, const std::string& map_na
     step.log10_det = estimate.covariance.log10_det;
     step.log10_det_map_gradient = estimate.models.value().map_gradient.log10_det;
     step.log10_det_point_to_line = estimate.models.value().point_to_line.log10_det;
+    step.health_signal = estimate.health_signal;
     step.health_score = estimate.health_score;
     step.lost = estimate.lost;
     step.in_corridor = corridor.Contains(truth.position());

@@ -17,6 +17,7 @@ struct LocDemoStep {
   double log10_det;       // configured covariance model
   double log10_det_map_gradient;
   double log10_det_point_to_line;
+  double health_signal;   // the LOST detector's signal, before persistence and its odometry gate
   double health_score;    // the LOST detector's score, in its signal's unit
   bool lost;              // and its decision
   bool in_corridor;

@@ -67,10 +67,16 @@ double LostDetector::OdometryDisagreement(const common::Pose2& estimate, const O
   const Eigen::Vector2d& b = odometry.body_delta;
   const Eigen::Vector2d odometry_world(c * b.x() - s * b.y(), s * b.x() + c * b.y());
   strays_[next_stray_] = odometry_world - (estimate.position() - last_estimate_.position());
-  next_stray_ = (next_stray_ + 1) % strays_.size();
+  // The largest stray over any run of scans ending now, newest first: a slide shows over
+  // the scans it spans, and the matcher's jitter, back and forth, cancels over longer ones.
+  double largest = 0;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const Eigen::Vector2d& stray : strays_) sum += stray;
-  return sum.norm();
+  for (size_t back = 0; back < strays_.size(); ++back) {
+    sum += strays_[(next_stray_ + strays_.size() - back) % strays_.size()];
+    largest = std::max(largest, sum.norm());
+  }
+  next_stray_ = (next_stray_ + 1) % strays_.size();
+  return largest;
 }
 
 void LostDetector::Update(const PoseCovariance& scan, const common::Pose2& estimate, const OdometryStep& odometry) {

@@ -45,8 +45,9 @@ class LostDetector {
   // above the threshold, with the gate open", so a sweep over thresholds of this one
   // number gives the detector's whole ROC at its gate.
   double score() const { return score_; }
-  // How far (metres) the estimate's motion over the last odometry_window_scans scans has
-  // strayed from the wheel odometry's; 0 unless the signal or the gate needs it.
+  // How far (metres) the estimate's motion has strayed from the wheel odometry's over the
+  // last odometry_window_scans scans (ODOMETRY_DISAGREEMENT); 0 unless the signal or the
+  // gate needs it.
   double odometry_disagreement() const { return disagreement_; }
   bool lost() const { return score_ >= options_.threshold(); }
 

@@ -173,6 +173,7 @@ TEST(ConfigValidator, RangesAndEnums) {
 
   config = PaperConfig();
   config.mutable_localisation()->mutable_lost_detector()->set_signal(proto::ODOMETRY_DISAGREEMENT);
+  config.mutable_localisation()->mutable_lost_detector()->set_odometry_window_scans(0);
   EXPECT_EQ(OnlyError(config), "localisation.lost_detector.odometry_window_scans: must be in [1, 500], got 0");
 
   config = PaperConfig();

@@ -32,7 +32,7 @@ TEST(MessageSanity, AnEnumNumberItsTypeDoesNotNameIsFoundByFieldWithTheNamesItMa
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0],
             "localisation.lost_detector.signal: must be one of HEALTH_SIGNAL_UNSPECIFIED, DET_C, WORST_STD, "
-            "FILTERED_WORST_STD, got 9");
+            "FILTERED_WORST_STD, ODOMETRY_DISAGREEMENT, got 9");
 }
 
 TEST(MessageSanity, AnUnnamedEnumNumberInAConfigFileIsRejectedInOneLine) {
