@@ -77,8 +77,9 @@ class Recorder {
 bool DriveScripted(const proto::ExperimentConfig& config, const std::string& map_name, const HealthDriveOptions& o,
                    Recorder* recorder, std::string* error) {
   int current = -1;
+  const slam::LocaliserInstruments instruments{true, false, true};  // both models, and the odometry
   const bool ok = slam::DriveLocalisation(
-      config, map_name, o.trajectories, o.seed, o.give_up_error_m, kScriptedMaxSteps, slam::LocaliserInstruments{true, false, true},
+      config, map_name, o.trajectories, o.seed, o.give_up_error_m, kScriptedMaxSteps, instruments,
       [&](const sim::MapGeometry&, const slam::DriveStep& step) {
         if (step.trajectory != current) {
           current = step.trajectory;

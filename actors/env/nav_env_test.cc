@@ -250,8 +250,10 @@ TEST(NavEnv, WallContactIsCollision) {
 }
 
 TEST(NavEnv, LostIsCheckedFirst) {
-  // A threshold every scan exceeds: the first step is LOST even when it also collides.
-  const auto config = Config({"localisation.lost_detector.threshold=1e-12"});
+  // A threshold every scan exceeds, and no odometry gate to hold it: the first step is
+  // LOST even when it also collides.
+  const auto config =
+      Config({"localisation.lost_detector.threshold=1e-12", "localisation.lost_detector.odometry_gate_m=0"});
   NavEnv env(config, Box(config), 1);
   env.ResetTo({5.83, 2.0, 0.0}, {5.0, 2.0}, "");  // 6 cm from the wall, driving into it
   const EnvStep& step = env.Step(kStraight);

@@ -45,9 +45,9 @@ class LostDetector {
   // above the threshold, with the gate open", so a sweep over thresholds of this one
   // number gives the detector's whole ROC at its gate.
   double score() const { return score_; }
-  // How far (metres) the estimate's motion has strayed from the wheel odometry's over the
-  // last odometry_window_scans scans (ODOMETRY_DISAGREEMENT); 0 unless the signal or the
-  // gate needs it.
+  // How far (metres) the estimate's motion has strayed from the wheel odometry's, the
+  // largest over the runs of the last odometry_window_scans scans that end now
+  // (ODOMETRY_DISAGREEMENT); 0 unless the signal or the gate needs it.
   double odometry_disagreement() const { return disagreement_; }
   bool lost() const { return score_ >= options_.threshold(); }
 
@@ -55,7 +55,8 @@ class LostDetector {
 
  private:
   double ScanSignal(const PoseCovariance& scan);
-  // ODOMETRY_DISAGREEMENT: this scan's stray added to the window's, the oldest dropped.
+  // ODOMETRY_DISAGREEMENT: this scan's stray joins the window (the oldest leaves), and
+  // the largest stray over the runs of it that end now is returned.
   double OdometryDisagreement(const common::Pose2& estimate, const OdometryStep& odometry);
 
   const proto::LostDetectorOptions options_;

@@ -192,6 +192,23 @@ TEST(LostDetector, OdometryDisagreementGrowsWhileTheEstimateStallsAndForgetsBeyo
   EXPECT_EQ(detector.signal(), 0.0);
 }
 
+TEST(LostDetector, OdometryDisagreementSeesARecentSlideThatAnOlderOneCancelsOverTheWindow) {
+  LostDetector detector(Disagreement(0.02, 10), kSigma);
+  common::Pose2 estimate;
+  detector.Reset(estimate);
+  const OdometryStep still{};
+  // The estimate jumps 3 cm ahead of the standing wheels, holds, then jumps 3 cm back:
+  // over the whole window the strays cancel, over the last scan they do not.
+  estimate.x += 0.03;
+  detector.Update(Scan(RoomHessian()), estimate, still);
+  EXPECT_NEAR(detector.signal(), 0.03, 1e-12);
+  for (int i = 0; i < 3; ++i) detector.Update(Scan(RoomHessian()), estimate, still);
+  estimate.x -= 0.03;
+  detector.Update(Scan(RoomHessian()), estimate, still);
+  EXPECT_NEAR(detector.signal(), 0.03, 1e-12);
+  EXPECT_TRUE(detector.lost());
+}
+
 TEST(LostDetector, TheOdometryGateIgnoresWeakGeometryTheEstimateTracksThrough) {
   proto::LostDetectorOptions options = Options(proto::FILTERED_WORST_STD, 0.004);
   options.set_odometry_gate_m(0.01);
