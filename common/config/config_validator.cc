@@ -145,9 +145,9 @@ void ValidateLostDetector(const proto::LostDetectorOptions& o, const Rules& r) {
   r.NonNegative("process_noise_floor", o.process_noise_floor());
   if (o.signal() == proto::FILTERED_WORST_STD) r.Positive("initial_variance", o.initial_variance());
   r.NonNegative("odometry_gate_m", o.odometry_gate_m());
-  if (o.signal() == proto::ODOMETRY_DISAGREEMENT || o.odometry_gate_m() > 0) {
-    r.Closed("odometry_window_scans", o.odometry_window_scans(), 1, 500);
-  }
+  // Bounded even where unused: the detector sizes its ring from it either way.
+  const bool reads_odometry = o.signal() == proto::ODOMETRY_DISAGREEMENT || o.odometry_gate_m() > 0;
+  r.Closed("odometry_window_scans", o.odometry_window_scans(), reads_odometry ? 1 : 0, 500);
 }
 
 void ValidateLocalisation(const proto::LocalisationOptions& o, const Rules& r) {

@@ -176,6 +176,12 @@ TEST(ConfigValidator, RangesAndEnums) {
   config.mutable_localisation()->mutable_lost_detector()->set_odometry_window_scans(0);
   EXPECT_EQ(OnlyError(config), "localisation.lost_detector.odometry_window_scans: must be in [1, 500], got 0");
 
+  config = PaperConfig();  // unused without the gate, but still the size of a ring
+  config.mutable_localisation()->mutable_lost_detector()->set_odometry_gate_m(0);
+  config.mutable_localisation()->mutable_lost_detector()->set_odometry_window_scans(100000000);
+  EXPECT_EQ(OnlyError(config),
+            "localisation.lost_detector.odometry_window_scans: must be in [0, 500], got 100000000");
+
   config = PaperConfig();
   config.mutable_localisation()->mutable_scan_matcher()->set_p_occupied(0.4);
   EXPECT_EQ(OnlyError(config), "localisation.scan_matcher.p_occupied: must be in (0.5, 1), got 0.4");
