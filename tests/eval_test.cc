@@ -111,9 +111,9 @@ TEST(ShippedModel, TheReadmesEvaluationCommandGivesTheReadmesFigures) {
   lsnav::proto::RolloutSummary s;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &s).ok()) << run.out;
   EXPECT_EQ(s.episodes(), 200);
-  EXPECT_EQ(std::lround(200 * s.rates().success()), 128);  // 64.0%
-  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 19);  // 9.5%: LOST 19, false arrivals 0
-  EXPECT_EQ(s.policy_commit(), "578a2e8260989078550311ca56ac24e2a33518b4");
+  EXPECT_EQ(std::lround(200 * s.rates().success()), 166);  // 83.0%
+  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 11);  // 5.5%: LOST 9, false arrivals 2
+  EXPECT_EQ(s.policy_commit(), "9e4392777bdfa306551072316e28f3776fe1ac83");
 }
 
 }  // namespace
