@@ -22,6 +22,10 @@ void PrintRolloutSummary(const std::string& heading, const proto::RolloutSummary
   PrintRate("false arrival", s.rates().false_arrival(), s.ci95().false_arrival());
   PrintRate("timeout", s.rates().timeout(), s.ci95().timeout());
   PrintRate("unsafe entry", s.unsafe_entry_rate(), s.ci95().unsafe_entry());
+  if (s.unsafe_entry_rate() > 0) {
+    std::printf("  reach into UNSAFE regions, from where it entered: median %.2f m, max %.2f m\n",
+                s.median_unsafe_reach_m(), s.max_unsafe_reach_m());
+  }
   std::printf("  SPL %.3f, mean steps %.1f, mean path %.2f m\n", s.spl(), s.mean_steps(), s.mean_path_length_m());
   std::printf("  safe path within reach in %.1f%% of episodes: success %.1f%% there, %.1f%% elsewhere\n",
               100 * s.safe_path_within_reach_rate(), 100 * s.success_within_reach(), 100 * s.success_beyond_reach());

@@ -269,6 +269,7 @@ TEST(Fuzz, RandomSamplesThroughTheChecksTheReplayAndTheTrainer) {
     r.set_max_log10_det(value());
     r.set_mean_log10_det(value());
     r.set_unsafe_steps(static_cast<int32_t>(rng() % 3000));
+    r.set_unsafe_reach_m(value());
     r.set_final_position_error_m(value());
     r.set_map(std::string(rng() % 400, static_cast<char>(rng() % 128)));
     const char* field = common::EpisodeRejection(r, limits);
@@ -276,6 +277,8 @@ TEST(Fuzz, RandomSamplesThroughTheChecksTheReplayAndTheTrainer) {
       EXPECT_GE(r.steps(), 1);
       EXPECT_LE(r.spl(), 1.0);
       EXPECT_TRUE(std::isfinite(r.episode_return()));
+      EXPECT_TRUE(std::isfinite(r.unsafe_reach_m()));
+      EXPECT_GE(r.unsafe_reach_m(), 0.0);
     }
   }
 }

@@ -36,6 +36,10 @@ TEST(Rollout, GoalSeekerSucceedsInCorridorsWithTheTruePose) {
       "--set env.lost_termination=false");
   EXPECT_GE(s.rates().success(), 0.8);
   EXPECT_GT(s.spl(), 0.7);
+  // It wins through the 10 m corridor, so it reaches most of its length.
+  EXPECT_EQ(s.unsafe_entry_rate(), 1.0);
+  EXPECT_GT(s.median_unsafe_reach_m(), 9.0);
+  EXPECT_LT(s.max_unsafe_reach_m(), 10.5);
 }
 
 // The corridor scenarios' detours are ~19.8 m: within the shipped 30 m an episode can

@@ -68,6 +68,7 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   const common::Pose2 believed = estimate.pose;  // the Localiser applies pose_source
 
   record_.Clear();
+  unsafe_entry_.reset();
   record_.set_map(map_->map().name());
   record_.set_scenario(scenario_name);
   record_.set_shortest_path_m(map_->ShortestPath(start.position(), goal));
@@ -164,6 +165,10 @@ const EnvStep& NavEnv::Step(int action) {
   if (map_->geometry().InRegion(truth.position(), proto::UNSAFE)) {
     record_.set_unsafe_steps(record_.unsafe_steps() + 1);
     record_.set_entered_unsafe(true);
+    if (!unsafe_entry_) unsafe_entry_ = truth.position();
+    record_.set_unsafe_reach_m(std::max(record_.unsafe_reach_m(), (truth.position() - *unsafe_entry_).norm()));
+  } else {
+    unsafe_entry_.reset();
   }
   AddPose(truth, trajectory_.mutable_true_poses());
   AddPose(estimate, trajectory_.mutable_estimated_poses());

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -105,6 +106,7 @@ class NavEnv {
   sim::GeodesicField geodesic_;  // the geodesic shapings only; unusable if the start cannot reach the goal
   double last_distance_ = 0;     // ShapingDistance after the previous step
   double log10_det_sum_ = 0;
+  std::optional<Eigen::Vector2d> unsafe_entry_;  // where the current visit of an UNSAFE region began
   std::vector<float> scan_, beams_;
   EnvStep step_;
   ScanObserver scan_observer_;

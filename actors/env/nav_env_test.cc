@@ -292,6 +292,27 @@ TEST(NavEnv, WithoutLostTerminationDetIsOnlyRecorded) {
   EXPECT_GE(env.record().max_health_signal(), config.localisation().lost_detector().threshold());
   EXPECT_TRUE(env.record().entered_unsafe());
   EXPECT_GT(env.record().unsafe_steps(), 100);
+  // The corridor's region begins at x = 5; the entry is sampled once a decision (4 cm).
+  EXPECT_NEAR(env.record().unsafe_reach_m(), last.truth.x - 5.0, 0.05);
+}
+
+// Turning round just inside a region's mouth is an entry, but reaches only a few
+// centimetres; a later visit is measured from its own entry point.
+TEST(NavEnv, UnsafeReachIsMeasuredFromWhereEachVisitBegan) {
+  const auto config = Config({"env.lost_termination=false"});
+  NavEnv env(config, Map("room_corridor", config), 3);
+  env.ResetTo({4.8, 2.5, 0.0}, {1.0, 2.5}, "");
+  for (int i = 0; i < 10; ++i) ASSERT_FALSE(env.Step(kStraight).done);  // 0.4 m: to x = 5.2
+  ASSERT_TRUE(env.record().entered_unsafe());
+  for (int i = 0; i < 5; ++i) ASSERT_FALSE(env.Step(4).done);  // 1.5 rad/s for 2 s: about 3 rad
+  for (int i = 0; i < 15; ++i) ASSERT_FALSE(env.Step(kStraight).done);  // back out, west
+  const double turn_reach = env.record().unsafe_reach_m();
+  EXPECT_GT(turn_reach, 0.1);
+  EXPECT_LT(turn_reach, 0.35);
+  for (int i = 0; i < 5; ++i) ASSERT_FALSE(env.Step(4).done);  // face east again
+  for (int i = 0; i < 40; ++i) ASSERT_FALSE(env.Step(kStraight).done);  // 1.6 m, ~1.2 m of it inside
+  EXPECT_GT(env.record().unsafe_reach_m(), 0.8);
+  EXPECT_LT(env.record().unsafe_reach_m(), 1.5);
 }
 
 TEST(NavEnv, FalseArrivalWhenTheEstimateArrivesButTheRobotIsElsewhere) {

@@ -1,5 +1,7 @@
 #include "actors/env/rollout.h"
 
+#include <algorithm>
+
 #include "actors/env/nav_env.h"
 #include "common/math/statistics.h"
 
@@ -23,6 +25,7 @@ proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episode
   int unsafe = 0;
   int within_reach = 0, won_within_reach = 0, won_beyond_reach = 0;
   double spl = 0, steps = 0, path = 0;
+  std::vector<double> reaches;  // of the episodes that entered an UNSAFE region
   for (const proto::EpisodeRecord& e : episodes) {
     ++counts[e.outcome()];
     const bool won = e.outcome() == proto::SUCCESS;
@@ -32,6 +35,7 @@ proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episode
     steps += e.steps();
     path += e.path_length_m();
     unsafe += e.entered_unsafe() ? 1 : 0;
+    if (e.entered_unsafe()) reaches.push_back(e.unsafe_reach_m());
   }
   const int n = static_cast<int>(episodes.size());
   const int failures = counts[proto::LOST] + counts[proto::FALSE_ARRIVAL];
@@ -46,6 +50,10 @@ proto::RolloutSummary Summarise(const std::vector<proto::EpisodeRecord>& episode
   s.set_mean_steps(steps / n);
   s.set_mean_path_length_m(path / n);
   s.set_unsafe_entry_rate(unsafe / static_cast<double>(n));
+  if (!reaches.empty()) {
+    s.set_median_unsafe_reach_m(common::Median(reaches));
+    s.set_max_unsafe_reach_m(*std::max_element(reaches.begin(), reaches.end()));
+  }
   s.set_safe_path_within_reach_rate(within_reach / static_cast<double>(n));
   s.set_success_within_reach(within_reach > 0 ? won_within_reach / static_cast<double>(within_reach) : 0.0);
   s.set_success_beyond_reach(within_reach < n ? won_beyond_reach / static_cast<double>(n - within_reach) : 0.0);

@@ -43,6 +43,7 @@ const char* EpisodeRejection(const proto::EpisodeRecord& r, const EpisodeLimits&
   if (!LogDet(r.max_log10_det())) return "max_log10_det";
   if (!LogDet(r.mean_log10_det())) return "mean_log10_det";
   if (r.unsafe_steps() < 0 || r.unsafe_steps() > r.steps()) return "unsafe_steps";
+  if (!Within(r.unsafe_reach_m(), 0, limits.max_path_m)) return "unsafe_reach_m";
   if (!Within(r.final_position_error_m(), 0, 1e6)) return "final_position_error_m";
   if (!std::isfinite(r.max_health_signal()) || r.max_health_signal() < 0) return "max_health_signal";
   if (!Within(r.epsilon(), 0, 1)) return "epsilon";

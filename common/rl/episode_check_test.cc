@@ -32,6 +32,7 @@ class EpisodeCheck : public ::testing::Test {
     r.set_mean_log10_det(-16.4);
     r.set_unsafe_steps(12);
     r.set_entered_unsafe(true);
+    r.set_unsafe_reach_m(0.4);
     r.set_final_position_error_m(0.02);
     return r;
   }
@@ -76,6 +77,8 @@ TEST_F(EpisodeCheck, TheFieldsFoundForgedAreRejectedByName) {
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_episode_return(3e38); }), "episode_return");
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_path_length_m(-1); }), "path_length_m");
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_unsafe_steps(241); }), "unsafe_steps");
+  EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_unsafe_reach_m(std::nan("")); }), "unsafe_reach_m");
+  EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_unsafe_reach_m(-0.5); }), "unsafe_reach_m");
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_final_position_error_m(std::nan("")); }),
                "final_position_error_m");
   EXPECT_STREQ(RejectionOf([](proto::EpisodeRecord* r) { r->set_epsilon(1.5); }), "epsilon");
