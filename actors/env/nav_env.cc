@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "actors/env/observation.h"
+#include "common/rl/sequence_check.h"
 
 namespace lsnav::actors::env {
 namespace {
@@ -48,7 +49,8 @@ NavEnv::NavEnv(const proto::ExperimentConfig& config, std::shared_ptr<const NavM
       world_(config.simulator(), config.robot(), map_->geometry()),
       lidar_(config.lidar(), map_->geometry(), seed ^ 0x9e3779b97f4a7c15ULL),
       localiser_(config.localisation(), config.lidar(), seed ^ 0x632be59bd9b4e019ULL, instruments),
-      rng_(seed) {}
+      rng_(seed),
+      max_progress_m_(common::MaxShapingProgressM(config)) {}
 
 const std::vector<float>& NavEnv::Reset() {
   common::Pose2 start;
@@ -94,6 +96,7 @@ const std::vector<float>& NavEnv::ResetTo(const common::Pose2& start, const Eige
   // line for the whole episode, since its values do not compare with the field's.
   if (geodesic_.usable() && !std::isfinite(geodesic_.DistanceFrom(start.position()))) geodesic_ = sim::GeodesicField();
   last_distance_ = ShapingDistance(start, believed);
+  owed_progress_m_ = 0;
   step_ = EnvStep();
   step_.truth = start;
   step_.estimate = believed;
@@ -195,7 +198,15 @@ const EnvStep& NavEnv::Step(int action) {
   const double clearance = env.reward().near_wall_clearance_m() > 0
                                ? map_->geometry().DistanceToNearestWall(truth.position()) - config_.robot().radius_m()
                                : std::numeric_limits<double>::infinity();
-  step_.reward = Reward(outcome, last_distance_ - shaping_distance, clearance, env.reward());
+  // A geodesic field is frozen where it is infinite (next to a wall, or in the places its
+  // shaping keeps out of), so leaving them can change the distance by metres at once.
+  // Paid in one decision, that exceeds what the learner accepts from an honest actor
+  // (common::SequenceShapeOf), so the excess is paid over the next decisions instead:
+  // the sum stays the potential's change, as shaping requires.
+  const double progress = owed_progress_m_ + last_distance_ - shaping_distance;
+  const double paid = std::clamp(progress, -max_progress_m_, max_progress_m_);
+  owed_progress_m_ = progress - paid;
+  step_.reward = Reward(outcome, paid, clearance, env.reward());
   if (outcome != proto::OUTCOME_UNSPECIFIED) Finish(outcome);
   last_distance_ = shaping_distance;
   record_.set_episode_return(record_.episode_return() + step_.reward);

@@ -60,8 +60,10 @@ double Reward(proto::Outcome outcome, double progress, double clearance, const p
 //   4. otherwise distance_rate * (d_{t-1} - d_t), d being env.reward.shaping's distance:
 //      the estimated straight-line one the agent observes (the paper), or the true
 //      shortest path (TRUE_GEODESIC), or that path kept out of UNSAFE regions
-//      (TRUE_SAFE_GEODESIC); TIMEOUT after max_steps ends the episode with that
-//      reward. Within near_wall_clearance_m of a wall, near_wall_penalty scaled by how
+//      (TRUE_SAFE_GEODESIC) or out of poorly localisable places
+//      (TRUE_LOCALISABLE_GEODESIC), at most common::MaxShapingProgressM a decision (a
+//      larger change is paid over the next ones); TIMEOUT after max_steps ends the
+//      episode with that reward. Within near_wall_clearance_m of a wall, near_wall_penalty scaled by how
 //      near is added.
 // Not thread-safe; one per actor thread.
 class NavEnv {
@@ -101,10 +103,12 @@ class NavEnv {
   sim::Lidar lidar_;
   slam::Localiser localiser_;
   std::mt19937_64 rng_;
+  const double max_progress_m_;  // the most shaping progress one decision pays (common::MaxShapingProgressM)
 
   Eigen::Vector2d goal_;
   sim::GeodesicField geodesic_;  // the geodesic shapings only; unusable if the start cannot reach the goal
   double last_distance_ = 0;     // ShapingDistance after the previous step
+  double owed_progress_m_ = 0;   // progress beyond max_progress_m_, paid over the next decisions
   double log10_det_sum_ = 0;
   std::optional<Eigen::Vector2d> unsafe_entry_;  // where the current visit of an UNSAFE region began
   std::vector<float> scan_, beams_;

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "actors/env/observation.h"
 #include "actors/sim/sim_test_maps.h"
 #include "common/config/experiment_config.h"
+#include "common/rl/sequence_check.h"
 
 namespace lsnav::actors::env {
 namespace {
@@ -140,6 +144,35 @@ TEST(NavEnv, TheSafeShapingsPayNothingForHeadingIntoAnUnsafeCorridor) {
   // The field from the scans alone, which the labels do not reach: the corridor's first
   // metres still see room A, so they are a pocket off the way round, and entering it costs.
   EXPECT_LT(total[2], 0.0);
+}
+
+// Straight down the corridor, where the safe field is frozen, and out into room B: on
+// leaving it the safe path's length drops by the detour (~18 m). Every step stays within
+// what the learner accepts from an honest actor, and the drop is still paid in full.
+TEST(NavEnv, AGeodesicJumpIsPaidOverSeveralDecisionsWithinTheLearnersBound) {
+  const auto config = Config({"env.reward.shaping=TRUE_SAFE_GEODESIC", "env.lost_termination=false"});
+  auto nav_map = Map("corridor", config);
+  NavEnv env(config, nav_map, 1);
+  const Eigen::Vector2d goal(16.0, 3.5);
+  env.ResetTo({3.3, 2.0, 0.0}, goal, "");
+  const sim::GeodesicField field = nav_map->ShapingFieldTo(goal);
+  const double start_distance = field.DistanceFrom({3.3, 2.0});
+  const double bound = common::SequenceShapeOf(config).max_abs_reward;
+  double total = 0, largest = 0;
+  EnvStep step;
+  do {
+    step = env.Step(kStraight);
+    ASSERT_FALSE(step.done) << "at x = " << step.truth.x;
+    EXPECT_LE(std::abs(step.reward), bound) << "at x = " << step.truth.x;
+    largest = std::max(largest, std::abs(step.reward));
+    total += step.reward;
+  } while (step.truth.x < 15.0);  // 1 m into room B: the ~18 m are paid by then
+  const double rate = config.env().reward().distance_rate();
+  const double out_of_the_corridor = field.DistanceFrom({14.3, 2.0});
+  ASSERT_TRUE(std::isfinite(start_distance) && std::isfinite(out_of_the_corridor));
+  EXPECT_GT((start_distance - out_of_the_corridor) * rate, 1.5 * bound);  // the jump itself
+  EXPECT_NEAR(largest, rate * common::MaxShapingProgressM(config), 1e-6);  // the cap binds for a few decisions
+  EXPECT_NEAR(total, rate * (start_distance - field.DistanceFrom(step.truth.position())), 1e-6);
 }
 
 TEST(NavEnv, RecordsTheShortestPathThatKeepsOutOfUnsafeRegions) {

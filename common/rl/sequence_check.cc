@@ -18,26 +18,29 @@ bool AllWithin(const std::vector<float>& v, double bound) {
 
 }  // namespace
 
+double MaxShapingProgressM(const proto::ExperimentConfig& config) {
+  const auto& matcher = config.localisation().scan_matcher();
+  const int iterations = std::max(0, matcher.num_levels() - 1) * matcher.coarse_iterations() + matcher.fine_iterations();
+  const double scan_motion = iterations * matcher.max_translation_step_m() +
+                             config.robot().max_linear_velocity() * config.simulator().scan_period_s();
+  return std::max(1, config.env().action_repeat()) * scan_motion;
+}
+
 SequenceShape SequenceShapeOf(const proto::ExperimentConfig& config) {
   const auto& network = config.network();
   const auto& reward = config.env().reward();
-  const auto& matcher = config.localisation().scan_matcher();
   SequenceShape shape;
   shape.length = config.replay().sequence_length();
   shape.observation_size = network.input_size();
   shape.hidden_size = network.recurrent() ? network.lstm_hidden_size() : 0;
   shape.layout_hash = NetworkLayout(network).hash();
   shape.num_actions = network.num_actions();
-  // Shaping pays distance_rate per metre of *estimated* progress, and the estimate can
-  // jump by every clamped Gauss-Newton step of every scan in the decision, on top of the
-  // robot's own motion. The terminal rewards replace shaping (eq. 8).
-  const int iterations = std::max(0, matcher.num_levels() - 1) * matcher.coarse_iterations() + matcher.fine_iterations();
-  const double scan_motion = iterations * matcher.max_translation_step_m() +
-                             config.robot().max_linear_velocity() * config.simulator().scan_period_s();
-  const double max_progress = std::max(1, config.env().action_repeat()) * scan_motion;
+  // Eq. 8's terminal rewards replace shaping; a running step pays shaping and the
+  // near-wall penalty.
+  const double running = std::abs(reward.distance_rate()) * MaxShapingProgressM(config) +
+                         std::abs(reward.near_wall_penalty());
   shape.max_abs_reward = std::max({std::abs(reward.r_lost()), std::abs(reward.r_collision()),
-                                   std::abs(reward.r_goal()), std::abs(reward.r_false_arrival()),
-                                   std::abs(reward.distance_rate()) * max_progress});
+                                   std::abs(reward.r_goal()), std::abs(reward.r_false_arrival()), running});
   shape.max_abs_cell = std::max(1, config.env().max_steps());
   const double gamma = std::clamp(config.learner().gamma(), 0.0, 0.9999);
   shape.max_priority = 2 * shape.max_abs_reward / (1 - gamma);

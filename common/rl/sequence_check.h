@@ -28,6 +28,12 @@ struct SequenceShape {
 
 SequenceShape SequenceShapeOf(const proto::ExperimentConfig& config);
 
+// Metres of shaping progress one decision may pay: the robot's own motion plus, with
+// the estimated shaping, every clamped Gauss-Newton step of every scan in the decision.
+// The environment pays a larger change of its shaping distance (a geodesic field's
+// jump on leaving the cells where it is frozen) over the following decisions.
+double MaxShapingProgressM(const proto::ExperimentConfig& config);
+
 // nullptr if `s` fits `shape`, else the reason to reject it ("shape", "non_finite",
 // "action", "reward", "discount", "valid", "lstm_state", "priority").
 const char* SequenceRejection(const Sequence& s, const SequenceShape& shape);

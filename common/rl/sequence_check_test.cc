@@ -86,5 +86,16 @@ TEST_F(SequenceCheck, BoundsFollowTheConfig) {
   EXPECT_EQ(SequenceShapeOf(bigger).max_abs_reward, 5000);
 }
 
+// A running step pays shaping, at most MaxShapingProgressM metres of it, and the
+// near-wall penalty on top.
+TEST_F(SequenceCheck, TheRewardBoundCoversTheLargestRunningStep) {
+  proto::ExperimentConfig running = config_;
+  auto* reward = running.mutable_env()->mutable_reward();
+  reward->set_distance_rate(100);
+  reward->set_near_wall_penalty(-3);
+  EXPECT_NEAR(SequenceShapeOf(running).max_abs_reward, 100 * MaxShapingProgressM(running) + 3, 1e-9);
+  EXPECT_GT(MaxShapingProgressM(running), running.robot().max_linear_velocity() * running.simulator().scan_period_s());
+}
+
 }  // namespace
 }  // namespace lsnav::common
