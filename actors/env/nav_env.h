@@ -63,8 +63,8 @@ double Reward(proto::Outcome outcome, double progress, double clearance, const p
 //      (TRUE_SAFE_GEODESIC) or out of poorly localisable places
 //      (TRUE_LOCALISABLE_GEODESIC), at most common::MaxShapingProgressM a decision (a
 //      larger change is paid over the next ones); TIMEOUT after max_steps ends the
-//      episode with that reward. Within near_wall_clearance_m of a wall, near_wall_penalty scaled by how
-//      near is added.
+//      episode with that reward. Within near_wall_clearance_m of a wall,
+//      near_wall_penalty scaled by how near is added.
 // Not thread-safe; one per actor thread.
 class NavEnv {
  public:

@@ -147,7 +147,7 @@ TEST(NavEnv, TheSafeShapingsPayNothingForHeadingIntoAnUnsafeCorridor) {
 }
 
 // Straight down the corridor, where the safe field is frozen, and out into room B: on
-// leaving it the safe path's length drops by the detour (~18 m). Every step stays within
+// leaving it the safe path's length drops by the detour (over 15 m). Every step stays within
 // what the learner accepts from an honest actor, and the drop is still paid in full.
 TEST(NavEnv, AGeodesicJumpIsPaidOverSeveralDecisionsWithinTheLearnersBound) {
   const auto config = Config({"env.reward.shaping=TRUE_SAFE_GEODESIC", "env.lost_termination=false"});
@@ -166,7 +166,7 @@ TEST(NavEnv, AGeodesicJumpIsPaidOverSeveralDecisionsWithinTheLearnersBound) {
     EXPECT_LE(std::abs(step.reward), bound) << "at x = " << step.truth.x;
     largest = std::max(largest, std::abs(step.reward));
     total += step.reward;
-  } while (step.truth.x < 15.0);  // 1 m into room B: the ~18 m are paid by then
+  } while (step.truth.x < 15.0);  // 1 m into room B: the drop is paid by then
   const double rate = config.env().reward().distance_rate();
   const double out_of_the_corridor = field.DistanceFrom({14.3, 2.0});
   ASSERT_TRUE(std::isfinite(start_distance) && std::isfinite(out_of_the_corridor));
