@@ -7,7 +7,7 @@ namespace lsnav::actors {
 EnvRunner::EnvRunner(const proto::ExperimentConfig& config, std::shared_ptr<const env::NavMap> map,
                      std::vector<double> epsilons, uint32_t actor_id, uint64_t seed, SequenceSink sequences,
                      EpisodeSink episodes)
-    : config_(config), layout_(config.network()), episodes_(std::move(episodes)),
+    : config_(config), map_(map), layout_(config.network()), episodes_(std::move(episodes)),
       q_(config.network().num_actions()) {
   for (size_t i = 0; i < epsilons.size(); ++i) {
     Slot slot;
@@ -33,8 +33,20 @@ void EnvRunner::SetWeights(uint64_t version, const std::vector<float>& weights) 
   for (Slot& slot : slots_) Begin(&slot);
 }
 
+const std::vector<float>& EnvRunner::Reset(Slot* slot) {
+  const sim::DetourStarts* detours = map_->detour_starts();
+  common::Pose2 start;
+  Eigen::Vector2d goal;
+  if (detours != nullptr &&
+      std::uniform_real_distribution<double>(0, 1)(slot->rng) < config_.actor().detour_start_fraction() &&
+      detours->Sample(&slot->rng, &start, &goal)) {
+    return slot->env->ResetTo(start, goal, kDetourScenario);
+  }
+  return slot->env->Reset();
+}
+
 void EnvRunner::Begin(Slot* slot) {
-  slot->observation = slot->env->Reset();
+  slot->observation = Reset(slot);
   slot->state = policy_->InitialState();
   slot->builder->Begin(slot->observation, ToVector(slot->state.h), ToVector(slot->state.c));
 }

@@ -20,6 +20,9 @@ namespace lsnav::actors {
 // each sequence records the policy version that acted. Not thread-safe: one thread.
 class EnvRunner {
  public:
+  // The scenario name of the detour curriculum's episodes in their records.
+  static constexpr const char* kDetourScenario = "detour_start";
+
   using SequenceSink = std::function<void(common::Sequence&&)>;
   using EpisodeSink = std::function<void(const proto::EpisodeRecord&, const proto::Trajectory&)>;
 
@@ -46,9 +49,13 @@ class EnvRunner {
     std::mt19937_64 rng;
   };
   void Begin(Slot* slot);
+  // A random episode, or with probability actor.detour_start_fraction one of the detour
+  // curriculum's (scenario kDetourScenario).
+  const std::vector<float>& Reset(Slot* slot);
   static std::vector<float> ToVector(const Eigen::VectorXf& v);
 
   const proto::ExperimentConfig config_;
+  const std::shared_ptr<const env::NavMap> map_;
   const common::NetworkLayout layout_;
   std::unique_ptr<common::EigenQNetwork> policy_;
   std::vector<Slot> slots_;

@@ -89,6 +89,10 @@ NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
                             [this](const Eigen::Vector2d& c) { return geometry_.InRegion(c, proto::UNSAFE); });
   }
   if (config.env().reward().shaping() != proto::ESTIMATED_STRAIGHT_LINE) shaping_grid_.emplace(ShapingGrid(config));
+  if (shaping_grid_ && config.actor().detour_start_fraction() > 0) {
+    unblocked_grid_.emplace(geometry_, config.robot().radius_m() + config.env().reward().shaping_clearance_m(), kPathCell);
+    detour_starts_.emplace(sampler_, *unblocked_grid_, *shaping_grid_, config.actor().detour_start_radius_m());
+  }
 }
 
 sim::ClearanceGrid NavMap::ShapingGrid(const proto::ExperimentConfig& config) const {

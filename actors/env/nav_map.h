@@ -5,6 +5,7 @@
 #include <string>
 
 #include "actors/sim/clearance_grid.h"
+#include "actors/sim/detour_starts.h"
 #include "actors/sim/geodesic_field.h"
 #include "actors/sim/map_geometry.h"
 #include "actors/sim/pose_sampler.h"
@@ -40,6 +41,9 @@ class NavMap {
   }
   // A scenario by name, or nullptr.
   const proto::Scenario* FindScenario(const std::string& name) const;
+  // The detour curriculum's starts (actor.detour_start_fraction), or nullptr when it is
+  // off or the shaping is the straight line.
+  const sim::DetourStarts* detour_starts() const { return detour_starts_ ? &*detour_starts_ : nullptr; }
 
   NavMap(const proto::Map& map, const proto::ExperimentConfig& config);
 
@@ -53,6 +57,10 @@ class NavMap {
   // Only with a geodesic shaping. For TRUE_LOCALISABLE_GEODESIC a scan's localisability
   // is evaluated at every cell.
   std::optional<sim::ClearanceGrid> shaping_grid_;
+  // Only with the detour curriculum: the shaping grid's free space with nothing blocked,
+  // which tells the places the shaping keeps out of.
+  std::optional<sim::ClearanceGrid> unblocked_grid_;
+  std::optional<sim::DetourStarts> detour_starts_;
   sim::ClearanceGrid ShapingGrid(const proto::ExperimentConfig& config) const;
   const sim::ClearanceGrid& SafePathGrid() const { return safe_path_grid_ ? *safe_path_grid_ : path_grid_; }
 };

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -99,6 +100,29 @@ TEST(NavMap, TheLocalisableMarginKeepsThePathOffAWeakPlacesEdge) {
   EXPECT_FALSE(std::isfinite(widened.DistanceFrom(off_the_wall)));
   // The entry stays open: the way in from the gallery is barely longer.
   EXPECT_LT(widened.DistanceFrom(gallery), 1.05 * bare.DistanceFrom(gallery));
+}
+
+TEST(NavMap, TheDetourCurriculumStartsAtTheMouthsOfCorridorsNobodyLabelledForIt) {
+  proto::ExperimentConfig config = Config();  // the shipped TRUE_LOCALISABLE_GEODESIC
+  EXPECT_EQ(NavMap(LocalisableMap("train")->map(), config).detour_starts(), nullptr);
+  config.mutable_actor()->set_detour_start_fraction(0.25);
+  config.mutable_actor()->set_detour_start_radius_m(3);
+  const NavMap map(LocalisableMap("train")->map(), config);
+  ASSERT_NE(map.detour_starts(), nullptr);
+  std::mt19937_64 rng(2);
+  int through_drawn_corridor = 0;
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    common::Pose2 start;
+    Eigen::Vector2d goal;
+    ASSERT_TRUE(map.detour_starts()->Sample(&rng, &start, &goal));
+    // The field is built from scans alone, yet the places it sends the curriculum to are
+    // `train`'s drawn UNSAFE corridors (the way that keeps out of them is longer), not
+    // its few weak cells by a wall, round which the way is no longer.
+    const double shortest = map.ShortestPath(start.position(), goal);
+    through_drawn_corridor += map.SafeShortestPath(start.position(), goal) > shortest + 1;
+  }
+  EXPECT_GE(through_drawn_corridor, 0.95 * n);
 }
 
 TEST(NavMap, TheShapingClearanceClosesAGapTheRobotOnlyJustFits) {

@@ -31,6 +31,10 @@ Eigen::Vector2d PoseSampler::Draw(const std::vector<Eigen::Vector2d>& cells,
   return c + Eigen::Vector2d(jitter(*rng), jitter(*rng));
 }
 
+bool PoseSampler::Clear(const Eigen::Vector2d& p) const {
+  return geometry_.DistanceToNearestWall(p) > clearance_ && !geometry_.InsideSolid(p);
+}
+
 bool PoseSampler::Sample(std::mt19937_64* rng, common::Pose2* start, Eigen::Vector2d* goal) const {
   if (start_cells_.empty() || goal_cells_.empty()) return false;
   std::uniform_real_distribution<double> heading(-M_PI, M_PI);
@@ -38,8 +42,7 @@ bool PoseSampler::Sample(std::mt19937_64* rng, common::Pose2* start, Eigen::Vect
     const Eigen::Vector2d s = Draw(start_cells_, rng);
     const Eigen::Vector2d g = Draw(goal_cells_, rng);
     // The jitter may leave the free cell, so re-check the exact clearance.
-    if (geometry_.DistanceToNearestWall(s) <= clearance_ || geometry_.InsideSolid(s)) continue;
-    if (geometry_.DistanceToNearestWall(g) <= clearance_ || geometry_.InsideSolid(g)) continue;
+    if (!Clear(s) || !Clear(g)) continue;
     if ((s - g).norm() < options_.min_start_goal_distance_m()) continue;
     if (grid_.Component(s) < 0 || grid_.Component(s) != grid_.Component(g)) continue;
     *start = {s.x(), s.y(), heading(*rng)};

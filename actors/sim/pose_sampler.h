@@ -31,9 +31,17 @@ class PoseSampler {
   std::string Problem() const;
 
   const ClearanceGrid& grid() const { return grid_; }
+  const proto::SamplerOptions& options() const { return options_; }
+
+  // The cells starts and goals are drawn from, and one point drawn uniformly within them
+  // (check it with Clear: the jitter may leave the cell's clearance).
+  const std::vector<Eigen::Vector2d>& start_cells() const { return start_cells_; }
+  const std::vector<Eigen::Vector2d>& goal_cells() const { return goal_cells_; }
+  Eigen::Vector2d Draw(const std::vector<Eigen::Vector2d>& cells, std::mt19937_64* rng) const;
+  // Whether a robot fits at `p` with the sampler's margin, outside every solid box.
+  bool Clear(const Eigen::Vector2d& p) const;
 
  private:
-  Eigen::Vector2d Draw(const std::vector<Eigen::Vector2d>& cells, std::mt19937_64* rng) const;
 
   const proto::SamplerOptions options_;
   const MapGeometry& geometry_;

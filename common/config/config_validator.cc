@@ -316,7 +316,8 @@ void ValidateLearner(const proto::LearnerOptions& o, const Rules& r) {
   }
 }
 
-void ValidateActor(const proto::ActorOptions& o, const Rules& r) {
+void ValidateActor(const proto::ExperimentConfig& c, const Rules& r) {
+  const proto::ActorOptions& o = c.actor();
   r.AtLeast("num_envs", o.num_envs(), 1);
   r.Closed("epsilon", o.epsilon(), 0, 1);
   r.NonNegative("epsilon_alpha", o.epsilon_alpha());
@@ -324,6 +325,18 @@ void ValidateActor(const proto::ActorOptions& o, const Rules& r) {
   r.Positive("max_publish_rate_hz", o.max_publish_rate_hz());
   r.AtLeast("max_backlog_sequences", o.max_backlog_sequences(), 1);
   r.Closed("max_in_flight_sequences", o.max_in_flight_sequences(), 1, 1024);
+  r.Closed("detour_start_fraction", o.detour_start_fraction(), 0, 1);
+  if (o.detour_start_fraction() > 0) {
+    // The places to detour round are the ones the shaping's path keeps out of.
+    const proto::ShapingDistance shaping = c.env().reward().shaping();
+    if (shaping != proto::TRUE_SAFE_GEODESIC && shaping != proto::TRUE_LOCALISABLE_GEODESIC) {
+      r.Fail("detour_start_fraction", "needs env.reward.shaping TRUE_SAFE_GEODESIC or TRUE_LOCALISABLE_GEODESIC, got " +
+                                          proto::ShapingDistance_Name(shaping));
+    }
+    // Farther, the start is not at the place's mouth; the search costs its area per map.
+    r.Check(o.detour_start_radius_m() > 0 && o.detour_start_radius_m() <= 10, "detour_start_radius_m",
+            "must be in (0, 10] with a detour_start_fraction", o.detour_start_radius_m());
+  }
 }
 
 void ValidateTransport(const proto::TransportOptions& o, const Rules& r) {
@@ -375,7 +388,7 @@ std::vector<std::string> ValidateExperimentConfig(const proto::ExperimentConfig&
   ValidateReplay(config.replay(), root.Sub("replay"));
   ValidateLearner(config.learner(), root.Sub("learner"));
   ValidateRateLimiter(config, root);
-  ValidateActor(config.actor(), root.Sub("actor"));
+  ValidateActor(config, root.Sub("actor"));
   ValidateTransport(config.transport(), root.Sub("transport"));
   return errors;
 }

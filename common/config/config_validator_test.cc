@@ -97,6 +97,21 @@ TEST(ConfigValidator, TheShapingClearanceKeepsTheDoorsOpen) {
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
 }
 
+TEST(ConfigValidator, TheDetourCurriculumNeedsAShapingThatKeepsOutOfPlacesAndARadius) {
+  auto config = PaperConfig();
+  config.mutable_actor()->set_detour_start_fraction(0.25);
+  EXPECT_EQ(OnlyError(config), "actor.detour_start_radius_m: must be in (0, 10] with a detour_start_fraction, got 0");
+  config.mutable_actor()->set_detour_start_radius_m(3);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+  config.mutable_actor()->set_detour_start_fraction(1.5);
+  EXPECT_EQ(OnlyError(config), "actor.detour_start_fraction: must be in [0, 1], got 1.5");
+  config.mutable_actor()->set_detour_start_fraction(0.25);
+  config.mutable_env()->mutable_reward()->set_shaping(proto::TRUE_GEODESIC);
+  EXPECT_EQ(OnlyError(config),
+            "actor.detour_start_fraction: needs env.reward.shaping TRUE_SAFE_GEODESIC or TRUE_LOCALISABLE_GEODESIC, "
+            "got TRUE_GEODESIC");
+}
+
 TEST(ConfigValidator, TheNearWallPenaltyIsACostWithinAClearanceThatLeavesDoorsMiddlesFree) {
   auto config = PaperConfig();
   auto* reward = config.mutable_env()->mutable_reward();
