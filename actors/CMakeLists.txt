@@ -66,7 +66,7 @@ add_library(lsnav_actor STATIC
   actor/sequence_backlog.cc)
 target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common PRIVATE lsnav_transport)
 
-lsnav_add_test(actor_test SOURCES actor/actor_loop_test.cc actor/exploration_test.cc actor/auto_actor_id_test.cc actor/sequence_backlog_test.cc LIBS lsnav_actor LABELS sanitize)
+lsnav_add_test(actor_test SOURCES actor/actor_loop_test.cc actor/env_runner_test.cc actor/exploration_test.cc actor/auto_actor_id_test.cc actor/sequence_backlog_test.cc LIBS lsnav_actor LABELS sanitize)
 
 lsnav_add_test(sim_test
   SOURCES sim/clearance_grid_test.cc sim/detour_starts_test.cc sim/geodesic_field_test.cc sim/lidar_test.cc sim/map_loader_test.cc
