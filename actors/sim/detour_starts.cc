@@ -26,16 +26,16 @@ constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 DetourStarts::DetourStarts(const PoseSampler& sampler, const ClearanceGrid& open, const ClearanceGrid& shaping,
                            double radius_m)
     : sampler_(sampler), open_(open), shaping_(shaping), radius_m_(radius_m) {
-  const std::vector<double> distance = DistanceToBlocked(radius_m);
+  const std::vector<double> distance = DistanceToBlocked();
   for (const Eigen::Vector2d& c : sampler.start_cells()) {
     const int i = open.Index(c);
     // A start inside a blocked place has no shaping value (the episode would fall back
     // to the straight line), so it is not a detour start.
-    if (i >= 0 && shaping.FreeCell(i) && distance[i] <= radius_m) starts_.push_back(c);
+    if (i >= 0 && shaping.FreeCell(i) && distance[i] <= radius_m_) starts_.push_back(c);
   }
 }
 
-std::vector<double> DetourStarts::DistanceToBlocked(double radius_m) const {
+std::vector<double> DetourStarts::DistanceToBlocked() const {
   const int cells = open_.width() * open_.height();
   std::vector<double> distance(cells, std::numeric_limits<double>::infinity());
   using Entry = std::pair<double, int>;
@@ -55,7 +55,7 @@ std::vector<double> DetourStarts::DistanceToBlocked(double radius_m) const {
       if (x < 0 || y < 0 || x >= open_.width() || y >= open_.height()) continue;
       const int j = y * open_.width() + x;
       const double next = d + open_.cell_size() * (n < 4 ? 1.0 : M_SQRT2);
-      if (!open_.FreeCell(j) || next >= distance[j] || next > radius_m) continue;
+      if (!open_.FreeCell(j) || next >= distance[j] || next > radius_m_) continue;
       distance[j] = next;
       open.push({next, j});
     }
@@ -86,7 +86,9 @@ bool DetourStarts::Sample(std::mt19937_64* rng, common::Pose2* start, Eigen::Vec
     // is a real detour, not a step aside from a wall's weak spot.
     const std::vector<Eigen::Vector2d> path = open_.ShortestPathCells(s, g);
     if (DistanceToFirstBlocked(path) > radius_m_) continue;
-    if (shaping_.ShortestPath(s, g) < open_.ShortestPath(s, g) + kMinDetourM) continue;
+    double shortest = 0;
+    for (size_t k = 1; k < path.size(); ++k) shortest += (path[k] - path[k - 1]).norm();
+    if (shaping_.ShortestPath(s, g) < shortest + kMinDetourM) continue;
     Eigen::Vector2d aim = path.back();
     for (const Eigen::Vector2d& c : path) {
       if ((c - s).norm() >= kAimAheadM) {

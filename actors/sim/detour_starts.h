@@ -14,8 +14,8 @@ namespace lsnav::actors::sim {
 // Starts and goals for the detour curriculum (actor.detour_start_fraction): the start is
 // within `radius_m` (through free space) of a place the shaping's path keeps out of, the
 // goal's shortest path enters that place within `radius_m` of the start, going round it
-// is at least 2 m longer, and the robot faces along the shortest path. That
-// is the paper's Fig. 2 local minimum: the goal straight ahead behind a corridor where the
+// is at least 2 m longer, and the robot faces along the shortest path. That is the
+// paper's Fig. 2 local minimum: the goal straight ahead behind a corridor where the
 // lidar cannot localise. The places are the cells `open` keeps free and `shaping` blocks,
 // so the curriculum follows whatever the shaping avoids, on any map, labelled or not.
 // Starts and goals also obey the sampler's regions, clearance and minimum distance.
@@ -35,8 +35,8 @@ class DetourStarts {
  private:
   bool Blocked(int index) const { return open_.FreeCell(index) && !shaping_.FreeCell(index); }
   // Metres through `open`'s free cells from each cell to the nearest blocked one (+infinity
-  // beyond `radius_m`).
-  std::vector<double> DistanceToBlocked(double radius_m) const;
+  // beyond radius_m_).
+  std::vector<double> DistanceToBlocked() const;
   // Metres along a path of cell centres to its first blocked cell; +infinity if none is.
   double DistanceToFirstBlocked(const std::vector<Eigen::Vector2d>& path) const;
 
