@@ -8,8 +8,8 @@
 namespace lsnav::actors::sim {
 namespace {
 
-constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr const int* kDx = ClearanceGrid::kNeighbourDx;
+constexpr const int* kDy = ClearanceGrid::kNeighbourDy;
 
 }  // namespace
 

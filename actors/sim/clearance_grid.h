@@ -54,6 +54,10 @@ class ClearanceGrid {
   int Index(const Eigen::Vector2d& p) const;  // -1 outside the grid
   Eigen::Vector2d Centre(int index) const;
   bool FreeCell(int index) const { return component_[index] >= 0; }
+  // The 8-connected neighbours' offsets, the 4 straight ones first, for every search over
+  // the grid (its own, GeodesicField's, DetourStarts').
+  static constexpr int kNeighbourDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kNeighbourDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
  private:
   // A* over free cells; fills `parent` (if given) for path recovery.

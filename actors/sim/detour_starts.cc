@@ -18,8 +18,8 @@ constexpr double kAimAheadM = 1.0;
 // the curriculum a little around it.
 constexpr double kHeadingJitterRad = 0.3;
 
-constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr const int* kDx = ClearanceGrid::kNeighbourDx;
+constexpr const int* kDy = ClearanceGrid::kNeighbourDy;
 
 }  // namespace
 

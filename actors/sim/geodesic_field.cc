@@ -39,8 +39,8 @@ GeodesicField::GeodesicField(const ClearanceGrid& grid, const Eigen::Vector2d& g
     open.push({distance_[i], i});
     goal_in_free_space_ = true;
   });
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const int* kDx = ClearanceGrid::kNeighbourDx;
+  const int* kDy = ClearanceGrid::kNeighbourDy;
   const float straight = static_cast<float>(grid.cell_size());
   const float diagonal = static_cast<float>(grid.cell_size() * M_SQRT2);
   while (!open.empty()) {
