@@ -26,6 +26,8 @@ constexpr auto kLastTake = std::chrono::milliseconds(20);  // a reader quiet thi
 // Actors that are still running (not stopped by a launcher) keep the reader busy: the
 // last take ends after this even if it never goes quiet.
 constexpr auto kLastTakeLimit = std::chrono::seconds(1);
+// The final weights reach every actor before it is told to stop, so that it ends on them.
+constexpr auto kFinalWeightsWait = std::chrono::seconds(2);
 constexpr size_t kMaxPendingEpisodes = 4096;
 constexpr auto kMaxEpisodeWait = std::chrono::seconds(60);
 
@@ -199,6 +201,10 @@ bool DistributedLearner::Run(const TrainingBudget& budget, const std::atomic<int
   stop = true;
   watcher.join();
   l.run->Stop();
+  if (!l.weights->Flush(kFinalWeightsWait)) {
+    spdlog::warn("not every actor acknowledged the final weights v{} within {} s", l.run->weights_version(),
+                 kFinalWeightsWait.count());
+  }
   l.state = proto::LearnerStatus::DRAINING;
   l.WriteStatus();
   if (on_state) on_state(l.state);

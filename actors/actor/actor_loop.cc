@@ -179,6 +179,9 @@ bool ActorLoop::Run(const std::atomic<bool>& stop, std::string* error) {
       spdlog::warn("the learner did not take the last sequences within {} s", kFlushTimeout.count());
     }
   }
+  // The learner had its final weights acknowledged before it let the actors stop: the
+  // last report names the policy the learner ended with.
+  ApplyNewWeights();
   Housekeeping(true);
   return true;
 }

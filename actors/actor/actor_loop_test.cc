@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <random>
 #include <set>
 #include <thread>
@@ -27,7 +29,7 @@ proto::ExperimentConfig Config(const std::vector<std::string>& overrides = {}) {
   return config;
 }
 
-// Hands out one set of small random weights, once.
+// Hands out one set of small random weights, once, and again under each version Offer()ed.
 class OneWeights : public WeightsSource {
  public:
   explicit OneWeights(const proto::ExperimentConfig& config, bool any = true) : any_(any) {
@@ -37,7 +39,13 @@ class OneWeights : public WeightsSource {
     weights_.version = 7;
     for (int64_t i = 0; i < layout.num_floats(); ++i) weights_.values.push_back(w(rng));
   }
+  void Offer(uint64_t version) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    weights_.version = version;
+    taken_ = false;
+  }
   bool TakeNewer(common::PolicyWeights* weights) override {
+    std::lock_guard<std::mutex> lock(mutex_);
     if (!any_ || taken_) return false;
     taken_ = true;
     *weights = weights_;
@@ -45,10 +53,12 @@ class OneWeights : public WeightsSource {
   }
   bool WaitForNewer(std::chrono::milliseconds timeout) override {
     std::this_thread::sleep_for(timeout);
+    std::lock_guard<std::mutex> lock(mutex_);
     return any_ && !taken_;
   }
 
  private:
+  std::mutex mutex_;
   bool any_;
   bool taken_ = false;
   common::PolicyWeights weights_;
@@ -89,7 +99,11 @@ class FakeLearner : public ExperienceSink {
     episode_epsilons_.insert(record.epsilon());
     return true;
   }
-  bool Flush(std::chrono::milliseconds) override { return true; }
+  bool Flush(std::chrono::milliseconds) override {
+    if (on_flush) on_flush();
+    return true;
+  }
+  std::function<void()> on_flush;
 
   size_t sequences() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -202,6 +216,20 @@ TEST_F(ActorLoopTest, WithoutALearnerItActsOnKeepsTheNewestAndHandsThemOverOnRet
   // With the learner back, nothing made is left behind at the end.
   EXPECT_TRUE(status.learner_present());
   EXPECT_EQ(status.backlog(), 0);
+}
+
+// The learner's last broadcast can land while a stopping actor flushes its sequences;
+// its final status must still name them, as the learner's summary does.
+TEST_F(ActorLoopTest, WeightsThatArriveWhileItStopsAreTheOnesItEndsOn) {
+  const auto config = Config();
+  OneWeights weights(config);
+  learner_.Set(true, 1000);
+  learner_.on_flush = [&] { weights.Offer(9); };
+  Start(config, &weights);
+  ASSERT_TRUE(WaitUntil([&] { return loop_->status().weights_version() == 7 && learner_.sequences() > 0; }));
+  Stop();
+  EXPECT_TRUE(ok_) << error_;
+  EXPECT_EQ(loop_->status().weights_version(), 9u);
 }
 
 TEST_F(ActorLoopTest, NoWeightsWithinTheTimeoutIsOneClearError) {

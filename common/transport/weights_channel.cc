@@ -74,6 +74,12 @@ bool WeightsPublisher::Publish(uint64_t version, const std::vector<float>& weigh
   return impl_->writer->write(&sample);
 }
 
+bool WeightsPublisher::Flush(std::chrono::milliseconds timeout) {
+  const double seconds = std::chrono::duration<double>(timeout).count();
+  return impl_->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds)) ==
+         ReturnCode_t::RETCODE_OK;
+}
+
 int WeightsPublisher::matched() const {
   dds::PublicationMatchedStatus status;
   impl_->writer->get_publication_matched_status(status);

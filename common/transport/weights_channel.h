@@ -22,6 +22,9 @@ class WeightsPublisher {
   ~WeightsPublisher();
   // Stamps the sample with this process's session and the wall-clock time.
   bool Publish(uint64_t version, const std::vector<float>& weights);
+  // Waits until every matched reader has acknowledged what was published; false on
+  // timeout (a reader that never acknowledges cannot hold the learner longer).
+  bool Flush(std::chrono::milliseconds timeout);
   // Readers currently matched.
   int matched() const;
 
