@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 
 #include "common/cli/json_output.h"
 #include "common/io/output_file.h"
@@ -13,7 +14,7 @@ proto::TrainingSummary SummariseRun(const RunFacts& facts, std::istream& episode
   OutcomeWindow last;
   int64_t count = 0, steps = 0, session_steps = 0, steady_steps = 0;
   double best = 0, seconds_to_90 = -1;
-  std::string map;
+  std::set<std::string> maps;
   const double end = facts.training_end_seconds;
   ForEachEpisodeRecord(episodes, [&](const proto::EpisodeRecord& record) {
     last.Add(record.outcome());
@@ -22,13 +23,14 @@ proto::TrainingSummary SummariseRun(const RunFacts& facts, std::istream& episode
     const double t = record.wall_seconds();
     if (t >= facts.clock_offset && t <= end) session_steps += record.steps();
     if (facts.first_update_seconds >= 0 && t >= facts.first_update_seconds && t <= end) steady_steps += record.steps();
-    map = record.map();
+    maps.insert(record.map());
     if (!last.Full()) return;
     best = std::max(best, last.Rate(proto::SUCCESS));
     if (seconds_to_90 < 0 && last.Rate(proto::SUCCESS) >= 0.9) seconds_to_90 = t;
   });
   proto::TrainingSummary s = facts.counts;
-  s.set_map(map.empty() ? facts.configured_map : map);
+  // Trained on simulator.training_maps, the run has no one map to name.
+  s.set_map(maps.empty() ? facts.configured_map : maps.size() == 1 ? *maps.begin() : std::to_string(maps.size()) + " maps");
   s.set_episodes(count);
   s.set_success_rate_last_100(last.Rate(proto::SUCCESS));
   s.set_lost_rate_last_100(last.Rate(proto::LOST));

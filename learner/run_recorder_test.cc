@@ -61,6 +61,19 @@ TEST(SummariseRun, RatesSumToOneTotalsCoverTheRunAndRatesThisSessionsTrainingTim
   EXPECT_EQ(s.resumed_from_update(), 1000);
 }
 
+TEST(SummariseRun, ARunOnSeveralMapsSaysHowManyNotTheLastOnesName) {
+  std::vector<proto::EpisodeRecord> records;
+  for (int i = 0; i < 6; ++i) {
+    records.push_back(Record(proto::SUCCESS, 10, 1 + i));
+    records.back().set_map(i % 3 == 0 ? "train" : "generated:" + std::to_string(i % 3));
+  }
+  std::istringstream log(Log(records));
+  RunFacts facts;
+  facts.configured_map = "train";
+  facts.training_end_seconds = 10;
+  EXPECT_EQ(SummariseRun(facts, log).map(), "3 maps");
+}
+
 TEST(SummariseRun, NoEpisodesAndNoUpdatesGiveZerosNotNaN) {
   std::istringstream empty;
   RunFacts facts;

@@ -22,7 +22,7 @@ constexpr size_t kMaxHeldEpisodes = 4096;  // records kept while no learner is t
 
 }  // namespace
 
-ActorLoop::ActorLoop(const proto::ExperimentConfig& config, std::shared_ptr<const env::NavMap> map,
+ActorLoop::ActorLoop(const proto::ExperimentConfig& config, std::vector<std::shared_ptr<const env::NavMap>> maps,
                      const ActorIdentity& identity, WeightsSource* weights, ExperienceSink* sink, Periodic periodic)
     : options_(config.actor()),
       weights_(weights),
@@ -33,7 +33,7 @@ ActorLoop::ActorLoop(const proto::ExperimentConfig& config, std::shared_ptr<cons
   status_.set_actor_id(identity.actor_id);
   status_.set_seconds_to_first_weights(-1);
   runner_ = std::make_unique<EnvRunner>(
-      config, std::move(map),
+      config, std::move(maps),
       identity.num_actors > 0 ? ActorEpsilons(options_, static_cast<int>(identity.actor_id), identity.num_actors)
                               : HashedActorEpsilons(options_, identity.actor_id),
       identity.actor_id, config.seed() * 7919 + identity.actor_id,

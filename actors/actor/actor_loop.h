@@ -41,7 +41,7 @@ class ActorLoop {
   // Called on the loop's thread about once a second, at the first weights and at the end.
   using Periodic = std::function<void()>;
 
-  ActorLoop(const proto::ExperimentConfig& config, std::shared_ptr<const env::NavMap> map,
+  ActorLoop(const proto::ExperimentConfig& config, std::vector<std::shared_ptr<const env::NavMap>> maps,
             const ActorIdentity& identity, WeightsSource* weights, ExperienceSink* sink, Periodic periodic = {});
 
   // Waits up to actor.weights_timeout_s for the first weights (false and a one-line

@@ -146,7 +146,7 @@ class ActorLoopTest : public ::testing::Test {
  protected:
   void Start(const proto::ExperimentConfig& config, WeightsSource* weights) {
     map_ = std::make_shared<const env::NavMap>(sim::BoxRoom(4, 3), config);
-    loop_ = std::make_unique<ActorLoop>(config, map_, ActorIdentity{0, 1}, weights, &learner_);
+    loop_ = std::make_unique<ActorLoop>(config, std::vector{map_}, ActorIdentity{0, 1}, weights, &learner_);
     thread_ = std::thread([this] { ok_ = loop_->Run(stop_, &error_); });
   }
   void Stop() {

@@ -86,10 +86,10 @@ std::unique_ptr<DistributedActor> DistributedActor::Create(const proto::Experime
   if (impl->reports == nullptr) return nullptr;
   // The map after the transport: discovery and the late-joiner weights arrive while it
   // loads (~0.2 s of a restarted actor's start).
-  const auto map = env::NavMap::Load(config.simulator().map(), config, error);
-  if (map == nullptr) return nullptr;
+  auto maps = env::NavMap::LoadTraining(config, error);
+  if (maps.empty()) return nullptr;
   Impl* self = impl.get();
-  impl->loop = std::make_unique<ActorLoop>(config, map, identity, self, self, [self] { self->Report(false); });
+  impl->loop = std::make_unique<ActorLoop>(config, std::move(maps), identity, self, self, [self] { self->Report(false); });
   return std::unique_ptr<DistributedActor>(new DistributedActor(std::move(impl)));
 }
 

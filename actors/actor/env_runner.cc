@@ -4,15 +4,15 @@
 
 namespace lsnav::actors {
 
-EnvRunner::EnvRunner(const proto::ExperimentConfig& config, std::shared_ptr<const env::NavMap> map,
+EnvRunner::EnvRunner(const proto::ExperimentConfig& config, std::vector<std::shared_ptr<const env::NavMap>> maps,
                      std::vector<double> epsilons, uint32_t actor_id, uint64_t seed, SequenceSink sequences,
                      EpisodeSink episodes)
-    : config_(config), map_(map), layout_(config.network()), episodes_(std::move(episodes)),
+    : config_(config), maps_(std::move(maps)), layout_(config.network()), episodes_(std::move(episodes)),
       q_(config.network().num_actions()) {
   for (size_t i = 0; i < epsilons.size(); ++i) {
     Slot slot;
     const uint64_t env_seed = seed * 1000003 + i;
-    slot.env = std::make_unique<env::NavEnv>(config, map, env_seed);
+    slot.env = std::make_unique<env::NavEnv>(config, maps_.at(0), env_seed);
     slot.builder = std::make_unique<common::SequenceBuilder>(
         config.replay().sequence_length(), config.replay().sequence_overlap(), config.network().input_size(),
         sequences);
@@ -34,7 +34,13 @@ void EnvRunner::SetWeights(uint64_t version, const std::vector<float>& weights) 
 }
 
 const std::vector<float>& EnvRunner::Reset(Slot* slot) {
-  const sim::DetourStarts* detours = map_->detour_starts();
+  if (maps_.size() > 1) {
+    const size_t map = std::uniform_int_distribution<size_t>(0, maps_.size() - 1)(slot->rng);
+    // A new map needs a new world and scan matcher; the episode would reset both anyway.
+    if (map != slot->map) slot->env = std::make_unique<env::NavEnv>(config_, maps_[map], slot->rng());
+    slot->map = map;
+  }
+  const sim::DetourStarts* detours = maps_[slot->map]->detour_starts();
   common::Pose2 start;
   Eigen::Vector2d goal;
   if (detours != nullptr &&

@@ -26,8 +26,9 @@ class EnvRunner {
   using SequenceSink = std::function<void(common::Sequence&&)>;
   using EpisodeSink = std::function<void(const proto::EpisodeRecord&, const proto::Trajectory&)>;
 
-  // `epsilons` gives the number of environments and each one's exploration rate.
-  EnvRunner(const proto::ExperimentConfig& config, std::shared_ptr<const env::NavMap> map,
+  // `epsilons` gives the number of environments and each one's exploration rate. With
+  // several maps, each episode runs on one drawn at random.
+  EnvRunner(const proto::ExperimentConfig& config, std::vector<std::shared_ptr<const env::NavMap>> maps,
             std::vector<double> epsilons, uint32_t actor_id, uint64_t seed, SequenceSink sequences,
             EpisodeSink episodes);
 
@@ -47,15 +48,16 @@ class EnvRunner {
     std::unique_ptr<common::SequenceBuilder> builder;
     double epsilon;
     std::mt19937_64 rng;
+    size_t map = 0;  // index into maps_ of the map `env` runs on
   };
   void Begin(Slot* slot);
-  // A random episode, or with probability actor.detour_start_fraction one of the detour
-  // curriculum's (scenario kDetourScenario).
+  // A random episode on a map drawn from maps_, or with probability
+  // actor.detour_start_fraction one of the detour curriculum's (scenario kDetourScenario).
   const std::vector<float>& Reset(Slot* slot);
   static std::vector<float> ToVector(const Eigen::VectorXf& v);
 
   const proto::ExperimentConfig config_;
-  const std::shared_ptr<const env::NavMap> map_;
+  const std::vector<std::shared_ptr<const env::NavMap>> maps_;
   const common::NetworkLayout layout_;
   std::unique_ptr<common::EigenQNetwork> policy_;
   std::vector<Slot> slots_;

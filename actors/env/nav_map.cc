@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <vector>
@@ -143,6 +144,28 @@ std::shared_ptr<const NavMap> NavMap::Load(const std::string& name_or_path,
     return nullptr;
   }
   return loaded;
+}
+
+std::vector<std::shared_ptr<const NavMap>> NavMap::LoadTraining(const proto::ExperimentConfig& config,
+                                                                 std::string* error) {
+  const auto& names = config.simulator().training_maps();
+  if (names.empty()) {
+    auto map = Load(config.simulator().map(), config, error);
+    if (map == nullptr) return {};
+    return {map};
+  }
+  std::vector<std::shared_ptr<const NavMap>> maps;
+  std::map<std::string, std::shared_ptr<const NavMap>> loaded;  // a map listed twice is drawn twice as often
+  for (int i = 0; i < names.size(); ++i) {
+    auto& map = loaded[names[i]];
+    if (map == nullptr) map = Load(names[i], config, error);
+    if (map == nullptr) {
+      *error = "simulator.training_maps[" + std::to_string(i) + "]: " + *error;
+      return {};
+    }
+    maps.push_back(map);
+  }
+  return maps;
 }
 
 double NavMap::ShortestPath(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "actors/sim/clearance_grid.h"
 #include "actors/sim/detour_starts.h"
@@ -21,6 +22,10 @@ class NavMap {
   // Loads and validates `name_or_path`; nullptr and `error` on failure.
   static std::shared_ptr<const NavMap> Load(const std::string& name_or_path,
                                             const proto::ExperimentConfig& config, std::string* error);
+  // The maps an actor trains on: simulator.training_maps, or simulator.map alone. Empty
+  // and `error` naming the entry if one fails to load.
+  static std::vector<std::shared_ptr<const NavMap>> LoadTraining(const proto::ExperimentConfig& config,
+                                                                 std::string* error);
 
   const proto::Map& map() const { return geometry_.map(); }
   const sim::MapGeometry& geometry() const { return geometry_; }

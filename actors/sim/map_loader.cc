@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "actors/sim/map_generator.h"
 #include "actors/sim/map_geometry.h"
 #include "common/config/data_path.h"
 #include "common/config/message_sanity.h"
@@ -156,6 +157,7 @@ std::string ValidateMap(const proto::Map& map, double robot_radius_m) {
 }
 
 std::string MapPath(const std::string& name_or_path) {
+  if (name_or_path.rfind(MapGenerator::kPrefix, 0) == 0) return name_or_path;  // no file: the generator's
   const bool is_name = name_or_path.find('/') == std::string::npos &&
                        name_or_path.find(".textproto") == std::string::npos;
   return common::ResolveDataPath(is_name ? "configs/maps/" + name_or_path + ".textproto"
@@ -175,7 +177,11 @@ std::vector<std::string> ShippedMapNames() {
 bool LoadMap(const std::string& name_or_path, double robot_radius_m, proto::Map* map,
              std::string* error) {
   const std::string path = MapPath(name_or_path);
-  if (!common::ReadTextProtoFile(path, map, error)) return false;
+  if (const auto seed = MapGenerator::SeedOf(name_or_path, error)) {
+    *map = MapGenerator::RoomsAndCorridor(*seed);
+  } else if (!error->empty() || !common::ReadTextProtoFile(path, map, error)) {
+    return false;
+  }
   const std::string problem = ValidateMap(*map, robot_radius_m);
   if (problem.empty()) return true;
   *error = path + ": " + problem;

@@ -18,8 +18,8 @@ constexpr int kTrajectoryEvery = 10;  // episodes between saved trajectories
 bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::TrainingBudget& budget,
                           const std::string& out_dir, const std::atomic<bool>& stop,
                           proto::TrainingSummary* summary, std::string* error) {
-  const auto map = actors::env::NavMap::Load(config.simulator().map(), config, error);
-  if (map == nullptr) return false;
+  auto maps = actors::env::NavMap::LoadTraining(config, error);
+  if (maps.empty()) return false;
   // The link opens trajectories.jsonl, so it comes after Open has made the directory;
   // the weights reach it only from Start() on.
   std::unique_ptr<InProcessLink> link;
@@ -29,7 +29,7 @@ bool RunInProcessTraining(const proto::ExperimentConfig& config, const learner::
   if (run == nullptr) return false;
   link = std::make_unique<InProcessLink>(out_dir + "/trajectories.jsonl", kTrajectoryEvery);
   link->set_run(run.get());
-  actors::ActorLoop actor(config, map, actors::ActorIdentity{}, link.get(), link.get());
+  actors::ActorLoop actor(config, std::move(maps), actors::ActorIdentity{}, link.get(), link.get());
   std::atomic<bool> actor_stop{false};
   std::string actor_error;
   run->Start();

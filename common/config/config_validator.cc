@@ -86,6 +86,9 @@ class Rules {
 
 void ValidateSimulator(const proto::SimulatorOptions& o, const Rules& r) {
   if (o.map().empty()) r.Fail("map", "must name a map");
+  for (int i = 0; i < o.training_maps_size(); ++i) {
+    if (o.training_maps(i).empty()) r.Fail("training_maps[" + std::to_string(i) + "]", "must name a map");
+  }
   r.Positive("scan_period_s", o.scan_period_s());
   r.AtLeast("physics_substeps", o.physics_substeps(), 1);
   r.AtLeast("velocity_iterations", o.velocity_iterations(), 1);

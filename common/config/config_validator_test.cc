@@ -125,6 +125,13 @@ TEST(ConfigValidator, TheNearWallPenaltyIsACostWithinAClearanceThatLeavesDoorsMi
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
 }
 
+TEST(ConfigValidator, AnEmptyTrainingMapNameIsNamedByItsEntry) {
+  auto config = PaperConfig();
+  config.mutable_simulator()->add_training_maps("train");
+  config.mutable_simulator()->add_training_maps("");
+  EXPECT_EQ(OnlyError(config), "simulator.training_maps[1]: must name a map");
+}
+
 TEST(ConfigValidator, RejectsPositiveRLost) {
   auto config = PaperConfig();
   config.mutable_env()->mutable_reward()->set_r_lost(5);
