@@ -24,6 +24,8 @@ struct Box {
   }
 };
 
+using Gaps = std::vector<std::pair<double, double>>;
+
 class Builder {
  public:
   explicit Builder(proto::Map* map) : map_(map) {}
@@ -36,24 +38,12 @@ class Builder {
     s->mutable_b()->set_y(by);
   }
   // A wall along x at height y from x0 to x1, open over each [from, to) gap (sorted).
-  void WallAlongX(const std::string& name, double y, double x0, double x1,
-                  const std::vector<std::pair<double, double>>& gaps) {
-    double x = x0;
-    for (const auto& [from, to] : gaps) {
-      Segment(name, x, y, from, y);
-      x = to;
-    }
-    Segment(name, x, y, x1, y);
+  void WallAlongX(const std::string& name, double y, double x0, double x1, const Gaps& gaps) {
+    WallAlong(gaps, x0, x1, [&](double a, double b) { Segment(name, a, y, b, y); });
   }
   // The same along y at abscissa x.
-  void WallAlongY(const std::string& name, double x, double y0, double y1,
-                  const std::vector<std::pair<double, double>>& gaps) {
-    double y = y0;
-    for (const auto& [from, to] : gaps) {
-      Segment(name, x, y, x, from);
-      y = to;
-    }
-    Segment(name, x, y, x, y1);
+  void WallAlongY(const std::string& name, double x, double y0, double y1, const Gaps& gaps) {
+    WallAlong(gaps, y0, y1, [&](double a, double b) { Segment(name, x, a, x, b); });
   }
   void Solid(const std::string& name, const Box& b) { Fill(Wall(name)->mutable_rectangle(), b); }
   void Region(const std::string& name, proto::RegionKind kind, const Box& b) {
@@ -73,6 +63,15 @@ class Builder {
   }
 
  private:
+  // The pieces of [from, to) between the gaps, each drawn by `piece`.
+  template <typename Piece>
+  static void WallAlong(const Gaps& gaps, double from, double to, Piece piece) {
+    for (const auto& [gap_from, gap_to] : gaps) {
+      piece(from, gap_from);
+      from = gap_to;
+    }
+    piece(from, to);
+  }
   proto::Wall* Wall(const std::string& name) {
     auto* wall = map_->add_walls();
     wall->set_name(name);
@@ -133,7 +132,7 @@ proto::Map MapGenerator::RoomsAndCorridor(uint64_t seed) {
   const double hall_y = std::max(ha, hb) + kDoorPassage;
   const double hall_top = hall_y + uniform(2.5, 3.5);
 
-  const std::vector<std::pair<double, double>> mouth = {{yc - half, yc + half}};
+  const Gaps mouth = {{yc - half, yc + half}};
   b.WallAlongX("room A south", 0, 0, wa, {});
   b.WallAlongX("room A north", ha, 0, wa, {{door_a, door_a + kDoorWidth}});
   b.WallAlongY("room A west", 0, 0, ha, {});

@@ -177,9 +177,13 @@ std::vector<std::string> ShippedMapNames() {
 bool LoadMap(const std::string& name_or_path, double robot_radius_m, proto::Map* map,
              std::string* error) {
   const std::string path = MapPath(name_or_path);
-  if (const auto seed = MapGenerator::SeedOf(name_or_path, error)) {
+  std::string bad_name;
+  if (const auto seed = MapGenerator::SeedOf(name_or_path, &bad_name)) {
     *map = MapGenerator::RoomsAndCorridor(*seed);
-  } else if (!error->empty() || !common::ReadTextProtoFile(path, map, error)) {
+  } else if (!bad_name.empty()) {
+    *error = bad_name;
+    return false;
+  } else if (!common::ReadTextProtoFile(path, map, error)) {
     return false;
   }
   const std::string problem = ValidateMap(*map, robot_radius_m);

@@ -7,8 +7,9 @@
 
 namespace lsnav::actors::sim {
 
-// Loads a map by name ("corridor" -> configs/maps/corridor.textproto), by path, or
-// generates one ("generated:17", MapGenerator), and validates it. On failure returns false with one line naming the file and the element:
+// Loads a map by name ("corridor" -> configs/maps/corridor.textproto) or by path, or
+// generates one ("generated:17", MapGenerator), and validates it. On failure returns
+// false with one line naming the file and the element:
 // "configs/maps/x.textproto: walls[3] 'pillar': degenerate segment at (1, 2)".
 bool LoadMap(const std::string& name_or_path, double robot_radius_m, proto::Map* map,
              std::string* error);
