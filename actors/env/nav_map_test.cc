@@ -86,6 +86,19 @@ TEST(NavMap, TheLocalisableFieldGoesRoundASmoothCorridorThatNobodyLabelled) {
   }
 }
 
+// The generated maps `many_maps` trains on teach the detour the same way: on each of
+// them the field, built from scans alone, goes round the smooth corridor from either
+// mouth, and the rooms stay joined through the hall.
+TEST(NavMap, TheLocalisableFieldGoesRoundEveryGeneratedCorridor) {
+  for (int seed = 1; seed <= 16; ++seed) {
+    const std::string name = "generated:" + std::to_string(seed);
+    for (const double detour : LocalisableDetours(name, {"east", "west", "east_far", "west_far"})) {
+      EXPECT_GT(detour, 1.2) << name;
+      EXPECT_TRUE(std::isfinite(detour)) << name;
+    }
+  }
+}
+
 // `train`'s east-hall entry, the 1.3 m gap between the hall's west wall (x = 18.9) and its
 // first pillar: the agents taught without a margin passed it close to the wall, where the
 // estimate slipped and the detector ended most of their LOST episodes (docs/results.md).
