@@ -86,6 +86,8 @@ class Rules {
 
 void ValidateSimulator(const proto::SimulatorOptions& o, const Rules& r) {
   if (o.map().empty()) r.Fail("map", "must name a map");
+  // Each distinct map costs its load (about a second) at every actor's start.
+  r.Check(o.training_maps_size() <= 256, "training_maps", "must list at most 256 maps", o.training_maps_size());
   for (int i = 0; i < o.training_maps_size(); ++i) {
     if (o.training_maps(i).empty()) r.Fail("training_maps[" + std::to_string(i) + "]", "must name a map");
   }

@@ -130,6 +130,9 @@ TEST(ConfigValidator, AnEmptyTrainingMapNameIsNamedByItsEntry) {
   config.mutable_simulator()->add_training_maps("train");
   config.mutable_simulator()->add_training_maps("");
   EXPECT_EQ(OnlyError(config), "simulator.training_maps[1]: must name a map");
+  config.mutable_simulator()->set_training_maps(1, "train");
+  for (int i = 0; i < 255; ++i) config.mutable_simulator()->add_training_maps("train");
+  EXPECT_EQ(OnlyError(config), "simulator.training_maps: must list at most 256 maps, got 257");
 }
 
 TEST(ConfigValidator, RejectsPositiveRLost) {
