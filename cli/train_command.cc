@@ -33,7 +33,11 @@ int Run(const TrainFlags& flags) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  if (!flags.map.empty()) config.mutable_simulator()->set_map(flags.map);
+  if (!flags.map.empty()) {
+    // "Train on M": the shipped config's training_maps would otherwise outvote it.
+    config.mutable_simulator()->set_map(flags.map);
+    config.mutable_simulator()->clear_training_maps();
+  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   proto::TrainingSummary summary;
@@ -69,7 +73,7 @@ void AddTrainCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--actors", flags->actors, "lsnav-actor processes (with the learner, over DDS)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  cmd->add_option("--map", flags->map, "map (sets simulator.map)");
+  cmd->add_option("--map", flags->map, "train on this map alone (sets simulator.map, clears simulator.training_maps)");
   cmd->add_option("--out", flags->out, "run directory")->capture_default_str();
   cmd->add_option("--minutes", flags->budget.minutes, "wall-clock budget")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--updates", flags->budget.max_updates, "stop after this many learner updates (0: no limit)")

@@ -113,6 +113,6 @@ for experiment in "${experiments[@]}"; do
     continue
   fi
   [ ${#runs[@]} -gt 0 ] || { echo "reproduce.sh: no results of $experiment in $out/runs for its curves"; continue; }
-  "$lsnav" curves "${runs[@]}" --out "$out/curves_$experiment.svg" --title "lsnav $experiment: training on train, per seed"
+  "$lsnav" curves "${runs[@]}" --out "$out/curves_$experiment.svg" --title "lsnav $experiment: training episodes, per seed"
 done
 echo "reproduce.sh: results in $out (tables.md, curves_*.svg, runs/*.json) after $(( $(date +%s) - start )) s"

@@ -43,6 +43,8 @@ TEST(TrainInProcess, WritesARunDirectory) {
   EXPECT_EQ(summary.commit().size() >= 40 || summary.commit() == "unknown", true) << summary.commit();
   EXPECT_EQ(summary.config_hash().size(), 16u) << summary.config_hash();
   EXPECT_GT(summary.env_steps(), 0);
+  // --map trains on that map alone, although the shipped config lists training maps.
+  EXPECT_EQ(summary.map(), "open_room");
   // Recount the last 100 episodes' successes from the records.
   std::ifstream records(out + "/episodes.jsonl");
   std::vector<int> outcomes;

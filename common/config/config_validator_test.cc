@@ -127,6 +127,7 @@ TEST(ConfigValidator, TheNearWallPenaltyIsACostWithinAClearanceThatLeavesDoorsMi
 
 TEST(ConfigValidator, AnEmptyTrainingMapNameIsNamedByItsEntry) {
   auto config = PaperConfig();
+  config.mutable_simulator()->clear_training_maps();  // the shipped config lists 64
   config.mutable_simulator()->add_training_maps("train");
   config.mutable_simulator()->add_training_maps("");
   EXPECT_EQ(OnlyError(config), "simulator.training_maps[1]: must name a map");
