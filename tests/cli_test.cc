@@ -40,16 +40,20 @@ TEST(Cli, PaperConfigChecks) {
   EXPECT_EQ(run.exit_code, 0) << run.out;
   EXPECT_TRUE(std::regex_match(run.out, std::regex("configs/paper.textproto: valid \\(config hash [0-9a-f]{16}\\)\n")))
       << run.out;
-  // The same config reached through bases has the same hash (`localisable_anneal` puts
+  const auto hash = [](const ProcessResult& check) { return check.out.substr(check.out.find("(")); };
+  // The same config reached through bases has the same hash: `localisable_anneal` puts
   // back on `paper_method` the shaping and the annealed rate that `paper_method` takes off
-  // the shipped config), and so does `full`, which is the shipped config under another
-  // experiment_id, since the id only names the run; a changed seed does not.
+  // the shipped config, which makes it `single_map`, the shipped config on `train` alone.
   const ProcessResult same = Execute(kLsnav + " config check configs/experiments/localisable_anneal.textproto");
-  EXPECT_EQ(same.out.substr(same.out.find("(")), run.out.substr(run.out.find("(")));
+  const ProcessResult single_map = Execute(kLsnav + " config check configs/experiments/single_map.textproto");
+  EXPECT_EQ(hash(same), hash(single_map));
+  EXPECT_NE(hash(same), hash(run));
+  // So does `full`, which is the shipped config under another experiment_id, since the id
+  // only names the run; a changed seed does not.
   const ProcessResult full = Execute(kLsnav + " config check configs/experiments/full.textproto");
-  EXPECT_EQ(full.out.substr(full.out.find("(")), run.out.substr(run.out.find("(")));
+  EXPECT_EQ(hash(full), hash(run));
   const ProcessResult other = Execute(kLsnav + " config check configs/paper.textproto --set seed=2");
-  EXPECT_NE(other.out.substr(other.out.find("(")), run.out.substr(run.out.find("(")));
+  EXPECT_NE(hash(other), hash(run));
 }
 
 TEST(Cli, PositiveRLostIsRejectedByName) {

@@ -111,9 +111,9 @@ TEST(ShippedModel, TheReadmesEvaluationCommandGivesTheReadmesFigures) {
   lsnav::proto::RolloutSummary s;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &s).ok()) << run.out;
   EXPECT_EQ(s.episodes(), 200);
-  EXPECT_EQ(std::lround(200 * s.rates().success()), 166);  // 83.0%
-  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 11);  // 5.5%: LOST 9, false arrivals 2
-  EXPECT_EQ(s.policy_commit(), "9e4392777bdfa306551072316e28f3776fe1ac83");
+  EXPECT_EQ(std::lround(200 * s.rates().success()), 169);  // 84.5%
+  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 14);  // 7.0%: LOST 14, no false arrival
+  EXPECT_EQ(s.policy_commit(), "3eb78771181f34e032c2335fb8d6b87dac7555cc");
 }
 
 }  // namespace

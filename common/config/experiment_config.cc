@@ -49,6 +49,16 @@ bool ReadWithBases(const std::string& path, int depth, proto::ExperimentConfig* 
   return true;
 }
 
+// A training_maps list that names only simulator.map trains as no list does. It is dropped,
+// so that the two spellings are one config with one hash: an experiment can train on its
+// map alone over a base that lists several (a text-format file cannot set an empty list).
+void DropTrainingMapsThatNameOnlyTheMap(proto::SimulatorOptions* simulator) {
+  for (const std::string& name : simulator->training_maps()) {
+    if (name != simulator->map()) return;
+  }
+  simulator->clear_training_maps();
+}
+
 }  // namespace
 
 bool LoadExperimentConfig(const std::string& path, const std::vector<std::string>& overrides,
@@ -57,6 +67,7 @@ bool LoadExperimentConfig(const std::string& path, const std::vector<std::string
   for (const std::string& assignment : overrides) {
     if (!ApplyOverride(assignment, config, error)) return false;
   }
+  DropTrainingMapsThatNameOnlyTheMap(config->mutable_simulator());
   const std::vector<std::string> problems = ValidateExperimentConfig(*config);
   if (problems.empty()) return true;
   // One line, however many problems: the first few, then how many more.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/config/provenance.h"
 #include "tests/temp_path.h"
 
 namespace lsnav::common {
@@ -58,6 +59,27 @@ TEST(ExperimentConfig, AFileOverItsBaseReplacesWhatItSetsEvenToADefault) {
   EXPECT_EQ(config.seed(), 9u);
   EXPECT_TRUE(config.base().empty());  // the effective config is complete
   EXPECT_EQ(config.lidar().num_beams(), paper.lidar().num_beams());
+}
+
+TEST(ExperimentConfig, TrainingMapsThatNameOnlyTheMapAreTheMapAlone) {
+  const std::string top = tests::TempPath("one_map.textproto");
+  std::ofstream(top) << "base: \"configs/paper.textproto\"\n"
+                        "simulator { training_maps: [\"train\", \"train\"] }\n";
+  proto::ExperimentConfig config, several;
+  std::string error;
+  ASSERT_TRUE(LoadExperimentConfig(top, {}, &config, &error)) << error;
+  EXPECT_EQ(config.simulator().training_maps_size(), 0);
+  // The same config with the list never set: one hash. `full` seed 3 recorded it when it
+  // trained on `train` alone (docs/results/single_map/runs/full_s3.json).
+  ASSERT_TRUE(LoadExperimentConfig("configs/experiments/single_map.textproto",
+                                   {"seed=3", "transport.udp_interfaces=127.0.0.1"}, &config, &error))
+      << error;
+  EXPECT_EQ(ConfigHash(config), "f279140c7da91001");
+  // A list with another map in it is kept, and so is the shipped one.
+  ASSERT_TRUE(LoadExperimentConfig(top, {"simulator.training_maps=[\"train\", \"open_room\"]"}, &several, &error)) << error;
+  EXPECT_EQ(several.simulator().training_maps_size(), 2);
+  ASSERT_TRUE(LoadExperimentConfig(kDefaultConfigPath, {}, &several, &error)) << error;
+  EXPECT_EQ(several.simulator().training_maps_size(), 64);
 }
 
 TEST(ExperimentConfig, EveryShippedExperimentLoadsAndIsNamedAfterItsFile) {
