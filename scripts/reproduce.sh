@@ -4,7 +4,11 @@
 # DDS) for a fixed budget per seed, each final model evaluated with `lsnav eval` on the
 # evaluation suite, then the tables (`lsnav results`) and the curves (`lsnav curves`).
 #
-#   scripts/reproduce.sh [--smoke] [--out DIR] [--seeds "1 2"] [EXPERIMENT...]
+#   scripts/reproduce.sh [--smoke] [--out DIR] [--seeds "1 2"] [--minutes M] [EXPERIMENT...]
+#
+# --minutes M trains each run for M minutes instead of the 15, to find the budget
+# the final checkpoint needs; its results must go elsewhere (--out), and its training runs
+# go to runs/reproduce_<M>min/, so that no run of one budget is taken for the other's.
 #
 # Resumable, split by run: a run whose result JSON (DIR/runs/<experiment>_s<seed>.json)
 # exists is not redone; delete that file to redo its evaluation, and its run directory too
@@ -25,6 +29,7 @@ while [ $# -gt 0 ]; do
     --smoke) smoke=true; out=${out_set:-$(mktemp -d /tmp/lsnav-reproduce-smoke.XXXX)} ;;
     --out) out=$2; out_set=$2; shift ;;
     --seeds) seeds_set=$2; shift ;;
+    --minutes) minutes_set=$2; shift ;;
     -*) echo "reproduce.sh: unknown flag $1" >&2; exit 2 ;;
     *) experiments+=("$1") ;;
   esac
@@ -39,6 +44,14 @@ episodes_train=200 episodes_scenarios=50 episodes_unseen=100
 if $smoke; then
   seeds=([full]="1" [no_rlost]="1" [mlp]="1" [ground_truth]="1")
   minutes=0.5 episodes_train=4 episodes_scenarios=4 episodes_unseen=2
+fi
+if [ -n "${minutes_set:-}" ]; then
+  [[ $minutes_set =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN { exit !($minutes_set > 0) }" ||
+    { echo "reproduce.sh: --minutes wants a positive number of minutes, not '$minutes_set'" >&2; exit 2; }
+  [ -n "${out_set:-}" ] ||
+    { echo "reproduce.sh: --minutes $minutes_set needs --out DIR: docs/results holds the 15-minute runs" >&2; exit 2; }
+  minutes=$minutes_set
+  train_dir=${train_dir:-runs/reproduce_${minutes}min}
 fi
 if [ -n "${seeds_set:-}" ]; then
   for experiment in "${!seeds[@]}"; do seeds[$experiment]=$seeds_set; done

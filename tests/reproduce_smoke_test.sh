@@ -27,4 +27,10 @@ scripts/reproduce.sh --smoke --out "$out" full > /dev/null
 xmllint --noout "$out/curves_full.svg"
 # A second run resumes: every result exists, so nothing is trained again.
 scripts/reproduce.sh --smoke --out "$out" | grep -c "done (" | grep -qx 4 || { echo "FAIL: the rerun did not resume"; exit 1; }
+# A budget other than the issue's 15 minutes is never written among the 15-minute results.
+if scripts/reproduce.sh --minutes 30 full 2> "$out/minutes.err"; then
+  echo "FAIL: --minutes without --out was accepted"; exit 1
+fi
+grep -q "^reproduce.sh: --minutes 30 needs --out DIR" "$out/minutes.err" ||
+  { echo "FAIL: --minutes without --out: $(cat "$out/minutes.err")"; exit 1; }
 echo "reproduce smoke: PASS"
