@@ -1,6 +1,7 @@
 #include "cli/results_report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -100,19 +101,25 @@ std::string ResultTables(const std::vector<proto::ExperimentResult>& results) {
                    "|---|---|---|---|---|---|---|\n";
   for (const std::string& name : order) {
     std::vector<double> episodes, minutes, success, failure;
-    std::string seeds, commits;
+    std::string seeds;
+    std::vector<std::string> commits;
     for (const proto::ExperimentResult* r : by[name]) {
       const proto::TrainingSummary& t = r->training();
       seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed());
-      const std::string commit = t.commit().substr(0, 12);
-      if (commits.find(commit) == std::string::npos) commits += (commits.empty() ? "" : ", ") + commit;
+      // Shortened, but a run built from uncommitted changes still says so.
+      const std::string dirty = "-dirty";
+      const bool is_dirty = t.commit().size() > dirty.size() &&
+                            t.commit().compare(t.commit().size() - dirty.size(), dirty.size(), dirty) == 0;
+      const std::string commit = t.commit().substr(0, 12) + (is_dirty ? dirty : "");
+      if (std::find(commits.begin(), commits.end(), commit) == commits.end()) commits.push_back(commit);
       episodes.push_back(static_cast<double>(t.episodes()));
       minutes.push_back(t.wall_seconds() / 60);
       success.push_back(t.success_rate_last_100());
       failure.push_back(t.lost_rate_last_100() + t.false_arrival_rate_last_100());
     }
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, seeds, Cell(episodes, false),
-                      Cell(minutes, false), Cell(success, true), Cell(failure, true), commits);
+                      Cell(minutes, false), Cell(success, true), Cell(failure, true),
+                      fmt::join(commits, ", "));
   }
   for (const std::string& evaluation : evaluations) {
     md += fmt::format(

@@ -11,11 +11,12 @@ namespace {
 
 using lsnav::tests::Execute;
 
-std::string Result(const std::string& experiment, int seed, double corridor_success) {
+std::string Result(const std::string& experiment, int seed, double corridor_success,
+                   const std::string& commit = "0123456789abcdef0123456789abcdef01234567") {
   const int episodes = 50;
   return "{\"experiment\":\"" + experiment + "\",\"seed\":" + std::to_string(seed) +
          ",\"training\":{\"episodes\":3000,\"wall_seconds\":900,\"success_rate_last_100\":0.8,"
-         "\"commit\":\"0123456789abcdef0123456789abcdef01234567\"},"
+         "\"commit\":\"" + commit + "\"},"
          "\"evaluations\":[{\"name\":\"corridor\",\"summary\":{\"episodes\":" + std::to_string(episodes) +
          ",\"rates\":{\"success\":" + std::to_string(corridor_success) + ",\"collision\":" +
          std::to_string(1 - corridor_success) + "}}}]}";
@@ -39,6 +40,15 @@ TEST(Results, TablesShowTheMeanAndEachSeedAndTheComparisonsInterval) {
   EXPECT_NE(run.out.find("(85 of 100 vs 45 of 100 episodes, seeds pooled): significant at 5%"), std::string::npos)
       << run.out;
   EXPECT_LT(run.out.find("| full |"), run.out.find("| mlp |"));
+}
+
+TEST(Results, TheCommitColumnKeepsADirtyBuildsMark) {
+  const std::string clean = lsnav::tests::TempPath("clean.json"), dirty = lsnav::tests::TempPath("dirty.json");
+  std::ofstream(clean) << Result("mlp", 1, 0.5);
+  std::ofstream(dirty) << Result("mlp", 2, 0.5, "fedcba9876543210fedcba9876543210fedcba98-dirty");
+  const auto run = Execute(std::string(LSNAV_BIN) + " results " + clean + " " + dirty);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("| 0123456789ab, fedcba987654-dirty |"), std::string::npos) << run.out;
 }
 
 TEST(Results, AFileThatIsNotAResultIsOneLineNamingIt) {
