@@ -48,7 +48,8 @@ fi
 if [ -n "${minutes_set:-}" ]; then
   [[ $minutes_set =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN { exit !($minutes_set > 0) }" ||
     { echo "reproduce.sh: --minutes wants a positive number of minutes, not '$minutes_set'" >&2; exit 2; }
-  [ -n "${out_set:-}" ] ||
+  # --smoke writes to a scratch directory anyway, so only a real run needs --out.
+  $smoke || [ -n "${out_set:-}" ] ||
     { echo "reproduce.sh: --minutes $minutes_set needs --out DIR: docs/results holds the 15-minute runs" >&2; exit 2; }
   minutes=$minutes_set
   train_dir=${train_dir:-runs/reproduce_${minutes}min}

@@ -33,4 +33,10 @@ if scripts/reproduce.sh --minutes 30 full 2> "$out/minutes.err"; then
 fi
 grep -q "^reproduce.sh: --minutes 30 needs --out DIR" "$out/minutes.err" ||
   { echo "FAIL: --minutes without --out: $(cat "$out/minutes.err")"; exit 1; }
+# ... but --smoke writes to a scratch directory of its own, so it may take --minutes alone.
+scripts/reproduce.sh --smoke --minutes 0.1 full > "$out/minutes.out" 2>&1 ||
+  { echo "FAIL: --smoke --minutes without --out: $(tail -1 "$out/minutes.out")"; exit 1; }
+scratch=$(sed -n 's/^reproduce.sh: results in \(\/tmp\/lsnav-reproduce-smoke\.[^ ]*\) .*/\1/p' "$out/minutes.out")
+[ -f "$scratch/runs/full_s1.json" ] || { echo "FAIL: --smoke --minutes wrote no result"; exit 1; }
+rm -rf "$scratch"
 echo "reproduce smoke: PASS"
