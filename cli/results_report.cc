@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <map>
 
 #include "common/math/statistics.h"
@@ -16,11 +17,12 @@ namespace {
 using Runs = std::vector<const proto::ExperimentResult*>;
 
 int Rank(const std::string& experiment) {
-  static const char* const kOrder[] = {"full", "no_rlost", "mlp", "ground_truth"};
-  for (int i = 0; i < 4; ++i) {
+  static const char* const kOrder[] = {"full", "no_rlost", "no_rlost_geodesic", "mlp", "ground_truth"};
+  const int n = static_cast<int>(std::size(kOrder));
+  for (int i = 0; i < n; ++i) {
     if (experiment == kOrder[i]) return i;
   }
-  return 4;
+  return n;
 }
 
 const proto::RolloutSummary* Find(const proto::ExperimentResult& run, const std::string& evaluation) {
@@ -147,7 +149,11 @@ std::string ResultTables(const std::vector<proto::ExperimentResult>& results) {
                         Cell(spl, false));
     }
   }
+  const auto unsafe_entry = [](const proto::RolloutSummary& s) { return s.unsafe_entry_rate(); };
+  // The must-shows that compare two experiments: 3a (both r_lost ablations), 4 and 5.
   const std::string comparisons =
+      Comparison(by, "no_rlost", "full", "corridor", "unsafe entry", unsafe_entry) +
+      Comparison(by, "no_rlost_geodesic", "full", "corridor", "unsafe entry", unsafe_entry) +
       Comparison(by, "full", "mlp", "corridor", "success",
                  [](const proto::RolloutSummary& s) { return s.rates().success(); }) +
       Comparison(by, "ground_truth", "full", "train", "localisation failure",

@@ -15,8 +15,8 @@
 # to retrain it. Training runs go to runs/reproduce/
 # (DIR/train with --smoke), out of docs/. Each result JSON carries the commit
 # lsnav was built from and the effective config's hash (from the run's summary.json).
-# Run time on the 2-core reference VM: 10 runs x (15 min training + ~3 min evaluation),
-# about 3 hours. --smoke: one seed per experiment, 0.5 min each, a few evaluation
+# Run time on the 2-core reference VM: 13 runs x (15 min training + ~1 min evaluation),
+# about 3.5 hours. --smoke: one seed per experiment, 0.5 min each, a few evaluation
 # episodes, into a scratch directory by default: about 5 minutes, what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,14 +35,15 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-[ ${#experiments[@]} -gt 0 ] || experiments=(full no_rlost mlp ground_truth)  # the issue's four
+# The issue's four, and `no_rlost` without the localisable shaping too (must-show 3a).
+[ ${#experiments[@]} -gt 0 ] || experiments=(full no_rlost no_rlost_geodesic mlp ground_truth)
 
 # Seeds per experiment (the thresholds apply to the mean over them) and the budget.
-declare -A seeds=([full]="1 2 3" [no_rlost]="1 2 3" [mlp]="1 2" [ground_truth]="1 2")
+declare -A seeds=([full]="1 2 3" [no_rlost]="1 2 3" [no_rlost_geodesic]="1 2 3" [mlp]="1 2" [ground_truth]="1 2")
 minutes=15
 episodes_train=200 episodes_scenarios=50 episodes_unseen=100
 if $smoke; then
-  seeds=([full]="1" [no_rlost]="1" [mlp]="1" [ground_truth]="1")
+  seeds=([full]="1" [no_rlost]="1" [no_rlost_geodesic]="1" [mlp]="1" [ground_truth]="1")
   minutes=0.5 episodes_train=4 episodes_scenarios=4 episodes_unseen=2
 fi
 if [ -n "${minutes_set:-}" ]; then

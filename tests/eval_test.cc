@@ -111,9 +111,13 @@ TEST(ShippedModel, TheReadmesEvaluationCommandGivesTheReadmesFigures) {
   lsnav::proto::RolloutSummary s;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &s).ok()) << run.out;
   EXPECT_EQ(s.episodes(), 200);
-  EXPECT_EQ(std::lround(200 * s.rates().success()), 169);  // 84.5%
-  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 14);  // 7.0%: LOST 14, no false arrival
-  EXPECT_EQ(s.policy_commit(), "3eb78771181f34e032c2335fb8d6b87dac7555cc");
+  EXPECT_EQ(std::lround(200 * s.rates().success()), 176);  // 88.0%
+  EXPECT_EQ(std::lround(200 * s.localisation_failure_rate()), 10);  // 5.0%: LOST 6, false arrivals 4
+  // Issue 14's must-show 6.
+  EXPECT_GE(s.rates().success(), 0.85);
+  EXPECT_LE(s.rates().lost() + s.rates().false_arrival(), 0.06);
+  // Built while only docs/ had uncommitted changes (README, "Shipped model").
+  EXPECT_EQ(s.policy_commit(), "85530e6765dc4747dc714d9e1b40702bdac75e2b-dirty");
 }
 
 }  // namespace

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 out=$(mktemp -d /tmp/lsnav-reproduce-smoke.XXXX)
 trap 'rm -rf "$out"' EXIT
 scripts/reproduce.sh --smoke --out "$out"
-for experiment in full no_rlost mlp ground_truth; do
+for experiment in full no_rlost no_rlost_geodesic mlp ground_truth; do
   result=$out/runs/${experiment}_s1.json
   grep -q '"commit":"[0-9a-f]\{40\}' "$result" || { echo "FAIL: $result has no commit"; exit 1; }
   grep -q '"config_hash":"[0-9a-f]\{16\}"' "$result" || { echo "FAIL: $result has no config hash"; exit 1; }
@@ -26,7 +26,7 @@ rm "$out/curves_full.svg"
 scripts/reproduce.sh --smoke --out "$out" full > /dev/null
 xmllint --noout "$out/curves_full.svg"
 # A second run resumes: every result exists, so nothing is trained again.
-scripts/reproduce.sh --smoke --out "$out" | grep -c "done (" | grep -qx 4 || { echo "FAIL: the rerun did not resume"; exit 1; }
+scripts/reproduce.sh --smoke --out "$out" | grep -c "done (" | grep -qx 5 || { echo "FAIL: the rerun did not resume"; exit 1; }
 # A budget other than the issue's 15 minutes is never written among the 15-minute results.
 if scripts/reproduce.sh --minutes 30 full 2> "$out/minutes.err"; then
   echo "FAIL: --minutes without --out was accepted"; exit 1

@@ -42,6 +42,26 @@ TEST(Results, TablesShowTheMeanAndEachSeedAndTheComparisonsInterval) {
   EXPECT_LT(run.out.find("| full |"), run.out.find("| mlp |"));
 }
 
+TEST(Results, TheAblationsCorridorEntriesAreComparedWithFull) {
+  const std::string full = lsnav::tests::TempPath("full_entries.json");
+  const std::string ablation = lsnav::tests::TempPath("no_rlost_geodesic_entries.json");
+  auto write = [](const std::string& path, const std::string& experiment, double entries) {
+    std::ofstream(path) << "{\"experiment\":\"" << experiment << "\",\"seed\":1,\"evaluations\":[{\"name\":"
+                           "\"corridor\",\"summary\":{\"episodes\":50,\"unsafe_entry_rate\":" << entries << "}}]}";
+  };
+  write(full, "full", 0.1);
+  write(ablation, "no_rlost_geodesic", 1.0);
+  const auto run = Execute(std::string(LSNAV_BIN) + " results " + ablation + " " + full);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("unsafe entry on `corridor`, no_rlost_geodesic − full: +90.0 points, 95% interval [+"),
+            std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("(50 of 50 vs 5 of 50 episodes, seeds pooled): significant at 5%"), std::string::npos)
+      << run.out;
+  // Without a `no_rlost` result that comparison is left out, not printed empty.
+  EXPECT_EQ(run.out.find("no_rlost − full"), std::string::npos) << run.out;
+  EXPECT_LT(run.out.find("| full |"), run.out.find("| no_rlost_geodesic |"));
+}
+
 TEST(Results, TheCommitColumnKeepsADirtyBuildsMark) {
   const std::string clean = lsnav::tests::TempPath("clean.json"), dirty = lsnav::tests::TempPath("dirty.json");
   std::ofstream(clean) << Result("mlp", 1, 0.5);
