@@ -88,6 +88,13 @@ TEST(Results, AFileThatIsNotAResultIsOneLineNamingIt) {
     EXPECT_EQ(lsnav::tests::CountLines(wrong.out), 1) << wrong.out;
     EXPECT_NE(wrong.out.find("evaluations[0].summary.rates.success: "), std::string::npos) << wrong.out;
   }
+  // The ablations' comparison pools the unsafe-entry rate, so it is checked like the others.
+  std::ofstream(bad) << "{\"experiment\":\"no_rlost_geodesic\",\"evaluations\":[{\"name\":\"corridor\","
+                        "\"summary\":{\"episodes\":50,\"unsafe_entry_rate\":2}}]}";
+  const auto entries = Execute(std::string(LSNAV_BIN) + " results " + bad);
+  EXPECT_NE(entries.exit_code, 0);
+  EXPECT_EQ(lsnav::tests::CountLines(entries.out), 1) << entries.out;
+  EXPECT_NE(entries.out.find("evaluations[0].summary.unsafe_entry_rate: 2"), std::string::npos) << entries.out;
   std::ofstream(bad) << "{\"experiment\":\"full\",\"evaluations\":[{\"name\":\"train\",\"summary\":"
                         "{\"episodes\":-3}}]}";
   const auto negative = Execute(std::string(LSNAV_BIN) + " results " + bad);
