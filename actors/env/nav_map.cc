@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -92,7 +93,11 @@ NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
   if (config.env().reward().shaping() != proto::ESTIMATED_STRAIGHT_LINE) shaping_grid_.emplace(ShapingGrid(config));
   if (shaping_grid_ && config.actor().detour_start_fraction() > 0) {
     unblocked_grid_.emplace(geometry_, config.robot().radius_m() + config.env().reward().shaping_clearance_m(), kPathCell);
-    detour_starts_.emplace(sampler_, *unblocked_grid_, *shaping_grid_, config.actor().detour_start_radius_m());
+    const proto::ActorOptions& actor = config.actor();
+    detour_starts_.emplace(sampler_, *unblocked_grid_, *shaping_grid_, actor.detour_start_radius_m(),
+                           actor.has_detour_min_extra_m() ? actor.detour_min_extra_m() : sim::DetourStarts::kCorridorExtraM,
+                           actor.has_detour_max_extra_m() ? actor.detour_max_extra_m()
+                                                          : std::numeric_limits<double>::infinity());
   }
 }
 

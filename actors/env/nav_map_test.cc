@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +137,42 @@ TEST(NavMap, TheDetourCurriculumStartsAtTheMouthsOfCorridorsNobodyLabelledForIt)
     through_drawn_corridor += map.SafeShortestPath(start.position(), goal) > shortest + 1;
   }
   EXPECT_GE(through_drawn_corridor, 0.95 * n);
+}
+
+TEST(NavMap, AimedAtAStepAsideTheCurriculumStartsBesideTheEastHallsWeakSpot) {
+  proto::ExperimentConfig config = Config();
+  config.mutable_actor()->set_detour_start_fraction(0.25);
+  config.mutable_actor()->set_detour_start_radius_m(3);
+  config.mutable_actor()->set_detour_min_extra_m(0);
+  config.mutable_actor()->set_detour_max_extra_m(1);
+  const NavMap map(LocalisableMap("train")->map(), config);
+  ASSERT_NE(map.detour_starts(), nullptr);
+  // The spot (docs/results.md): the east hall's entry from the gallery, by its west wall,
+  // where the shortest path cuts the corner and a line 0.8 m off the wall keeps the pose.
+  const Eigen::Vector2d weak_spot(19.5, -2.7);
+  std::mt19937_64 rng(2);
+  int beside_weak_spot = 0, step_aside = 0, misses = 0;
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    common::Pose2 start;
+    Eigen::Vector2d goal;
+    // The bound rejects most draws near the corridors; a miss gives an ordinary episode.
+    if (!map.detour_starts()->Sample(&rng, &start, &goal)) {
+      ++misses;
+      continue;
+    }
+    const double shortest = map.ShortestPath(start.position(), goal);
+    const bool aside = map.SafeShortestPath(start.position(), goal) < shortest + 0.5;
+    step_aside += aside;
+    beside_weak_spot += aside && (start.position() - weak_spot).norm() < 3.5;
+  }
+  std::printf("of %d draws: %d missed, %d a step aside from a weak spot, %d of them at the east hall's entry\n", n,
+              misses, step_aside, beside_weak_spot);
+  EXPECT_LE(misses, 0.02 * n);
+  // Few go round a drawn corridor (the field need not block all of a drawn region), and
+  // the east hall's entry is the main spot.
+  EXPECT_GE(step_aside, 0.8 * n);
+  EXPECT_GE(beside_weak_spot, 0.25 * n);
 }
 
 TEST(NavMap, TheShapingClearanceClosesAGapTheRobotOnlyJustFits) {

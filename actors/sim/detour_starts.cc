@@ -10,8 +10,6 @@ namespace lsnav::actors::sim {
 namespace {
 
 constexpr int kMaxDraws = 200;
-// metres the shaping's way must add to the shortest one.
-constexpr double kMinDetourM = 2.0;
 // The heading aims at the path this far ahead, past the turns of the first cells.
 constexpr double kAimAheadM = 1.0;
 // radians either side of that aim: the corridor scenarios face the corridor exactly,
@@ -24,8 +22,13 @@ constexpr const int* kDy = ClearanceGrid::kNeighbourDy;
 }  // namespace
 
 DetourStarts::DetourStarts(const PoseSampler& sampler, const ClearanceGrid& open, const ClearanceGrid& shaping,
-                           double radius_m)
-    : sampler_(sampler), open_(open), shaping_(shaping), radius_m_(radius_m) {
+                           double radius_m, double min_extra_m, double max_extra_m)
+    : sampler_(sampler),
+      open_(open),
+      shaping_(shaping),
+      radius_m_(radius_m),
+      min_extra_m_(min_extra_m),
+      max_extra_m_(max_extra_m) {
   const std::vector<double> distance = DistanceToBlocked();
   for (const Eigen::Vector2d& c : sampler.start_cells()) {
     const int i = open.Index(c);
@@ -83,12 +86,13 @@ bool DetourStarts::Sample(std::mt19937_64* rng, common::Pose2* start, Eigen::Vec
     // A goal the shaping cannot reach would leave the episode on the straight line.
     if (shaping_.Component(s) < 0 || shaping_.Component(s) != shaping_.Component(g)) continue;
     // The place is the one at hand, within the radius along the way, and going round it
-    // is a real detour, not a step aside from a wall's weak spot.
+    // adds what the curriculum asks for.
     const std::vector<Eigen::Vector2d> path = open_.ShortestPathCells(s, g);
     if (DistanceToFirstBlocked(path) > radius_m_) continue;
     double shortest = 0;
     for (size_t k = 1; k < path.size(); ++k) shortest += (path[k] - path[k - 1]).norm();
-    if (shaping_.ShortestPath(s, g) < shortest + kMinDetourM) continue;
+    const double extra = shaping_.ShortestPath(s, g) - shortest;
+    if (extra < min_extra_m_ || extra > max_extra_m_) continue;
     Eigen::Vector2d aim = path.back();
     for (const Eigen::Vector2d& c : path) {
       if ((c - s).norm() >= kAimAheadM) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -14,9 +15,10 @@ namespace lsnav::actors::sim {
 // Starts and goals for the detour curriculum (actor.detour_start_fraction): the start is
 // within `radius_m` (through free space) of a place the shaping's path keeps out of, the
 // goal's shortest path enters that place within `radius_m` of the start, going round it
-// is at least 2 m longer, and the robot faces along the shortest path. That is the
-// paper's Fig. 2 local minimum: the goal straight ahead behind a corridor where the
-// lidar cannot localise. The places are the cells `open` keeps free and `shaping` blocks,
+// is at least `min_extra_m` and at most `max_extra_m` longer, and the robot faces along
+// the shortest path. With the defaults that is the paper's Fig. 2 local minimum: the goal
+// straight ahead behind a corridor where the lidar cannot localise; with [0, 1] it is a
+// weak spot by a wall that a wider line avoids. The places are the cells `open` keeps free and `shaping` blocks,
 // so the curriculum follows whatever the shaping avoids, on any map, labelled or not.
 // Starts and goals also obey the sampler's regions, clearance and minimum distance.
 // Immutable; the grids and the sampler must outlive it.
@@ -24,7 +26,12 @@ class DetourStarts {
  public:
   // `open` and `shaping` must share one layout (geometry, clearance, cell size) and differ
   // only in what `shaping` blocks.
-  DetourStarts(const PoseSampler& sampler, const ClearanceGrid& open, const ClearanceGrid& shaping, double radius_m);
+  DetourStarts(const PoseSampler& sampler, const ClearanceGrid& open, const ClearanceGrid& shaping, double radius_m,
+               double min_extra_m = kCorridorExtraM,
+               double max_extra_m = std::numeric_limits<double>::infinity());
+
+  // metres: more than a step aside from a wall's weak spot (actor.detour_min_extra_m's default).
+  static constexpr double kCorridorExtraM = 2.0;
 
   // False if the map has no such start, or no goal beyond one was found in a bounded
   // number of draws; the caller then draws an ordinary episode.
@@ -44,6 +51,7 @@ class DetourStarts {
   const ClearanceGrid& open_;
   const ClearanceGrid& shaping_;
   const double radius_m_;
+  const double min_extra_m_, max_extra_m_;
   std::vector<Eigen::Vector2d> starts_;  // sampler start cells near a blocked place
 };
 

@@ -341,6 +341,13 @@ void ValidateActor(const proto::ExperimentConfig& c, const Rules& r) {
     // Farther, the start is not at the place's mouth; the search costs its area per map.
     r.Check(o.detour_start_radius_m() > 0 && o.detour_start_radius_m() <= 10, "detour_start_radius_m",
             "must be in (0, 10] with a detour_start_fraction", o.detour_start_radius_m());
+    if (o.has_detour_min_extra_m()) r.Closed("detour_min_extra_m", o.detour_min_extra_m(), 0, 20);
+    if (o.has_detour_max_extra_m()) {
+      // Stated beside each other, so that a bound is never read against a default.
+      if (!o.has_detour_min_extra_m()) r.Fail("detour_max_extra_m", "needs detour_min_extra_m set too");
+      else r.Check(o.detour_max_extra_m() > o.detour_min_extra_m(), "detour_max_extra_m",
+                   fmt::format("must exceed detour_min_extra_m ({})", o.detour_min_extra_m()), o.detour_max_extra_m());
+    }
   }
 }
 

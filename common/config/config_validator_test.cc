@@ -112,6 +112,20 @@ TEST(ConfigValidator, TheDetourCurriculumNeedsAShapingThatKeepsOutOfPlacesAndARa
             "got TRUE_GEODESIC");
 }
 
+TEST(ConfigValidator, TheDetourCurriculumsBoundsAreStatedTogetherInOrder) {
+  auto config = PaperConfig();
+  config.mutable_actor()->set_detour_start_fraction(0.25);
+  config.mutable_actor()->set_detour_start_radius_m(3);
+  config.mutable_actor()->set_detour_max_extra_m(1);
+  EXPECT_EQ(OnlyError(config), "actor.detour_max_extra_m: needs detour_min_extra_m set too");
+  config.mutable_actor()->set_detour_min_extra_m(1);
+  EXPECT_EQ(OnlyError(config), "actor.detour_max_extra_m: must exceed detour_min_extra_m (1), got 1");
+  config.mutable_actor()->set_detour_min_extra_m(-1);
+  EXPECT_EQ(OnlyError(config), "actor.detour_min_extra_m: must be in [0, 20], got -1");
+  config.mutable_actor()->set_detour_min_extra_m(0);
+  EXPECT_TRUE(ValidateExperimentConfig(config).empty());
+}
+
 TEST(ConfigValidator, TheNearWallPenaltyIsACostWithinAClearanceThatLeavesDoorsMiddlesFree) {
   auto config = PaperConfig();
   auto* reward = config.mutable_env()->mutable_reward();
