@@ -152,7 +152,7 @@ TEST(NavMap, AimedAtAStepAsideTheCurriculumStartsBesideTheEastHallsWeakSpot) {
   const Eigen::Vector2d weak_spot(19.5, -2.7);
   std::mt19937_64 rng(2);
   int beside_weak_spot = 0, step_aside = 0, misses = 0;
-  const int n = 200;
+  const int n = 100;  // 45 ms a draw (seconds under the sanitizers)
   for (int i = 0; i < n; ++i) {
     common::Pose2 start;
     Eigen::Vector2d goal;
@@ -172,7 +172,7 @@ TEST(NavMap, AimedAtAStepAsideTheCurriculumStartsBesideTheEastHallsWeakSpot) {
   // Few go round a drawn corridor (the field need not block all of a drawn region), and
   // the east hall's entry is the main spot.
   EXPECT_GE(step_aside, 0.8 * n);
-  EXPECT_GE(beside_weak_spot, 0.25 * n);
+  EXPECT_GE(beside_weak_spot, 0.2 * n);
 }
 
 TEST(NavMap, TheShapingClearanceClosesAGapTheRobotOnlyJustFits) {

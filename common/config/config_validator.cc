@@ -344,9 +344,12 @@ void ValidateActor(const proto::ExperimentConfig& c, const Rules& r) {
     if (o.has_detour_min_extra_m()) r.Closed("detour_min_extra_m", o.detour_min_extra_m(), 0, 20);
     if (o.has_detour_max_extra_m()) {
       // Stated beside each other, so that a bound is never read against a default.
-      if (!o.has_detour_min_extra_m()) r.Fail("detour_max_extra_m", "needs detour_min_extra_m set too");
-      else r.Check(o.detour_max_extra_m() > o.detour_min_extra_m(), "detour_max_extra_m",
-                   fmt::format("must exceed detour_min_extra_m ({})", o.detour_min_extra_m()), o.detour_max_extra_m());
+      if (!o.has_detour_min_extra_m()) {
+        r.Fail("detour_max_extra_m", "needs detour_min_extra_m set too");
+      } else {
+        r.Check(o.detour_max_extra_m() > o.detour_min_extra_m(), "detour_max_extra_m",
+                fmt::format("must exceed detour_min_extra_m ({})", o.detour_min_extra_m()), o.detour_max_extra_m());
+      }
     }
   }
 }
