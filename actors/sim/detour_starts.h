@@ -18,8 +18,9 @@ namespace lsnav::actors::sim {
 // is at least `min_extra_m` and at most `max_extra_m` longer, and the robot faces along
 // the shortest path. With the defaults that is the paper's Fig. 2 local minimum: the goal
 // straight ahead behind a corridor where the lidar cannot localise; with [0, 1] it is a
-// weak spot by a wall that a wider line avoids. The places are the cells `open` keeps free and `shaping` blocks,
-// so the curriculum follows whatever the shaping avoids, on any map, labelled or not.
+// weak spot by a wall that a wider line avoids. The places are the cells `open` keeps
+// free and `shaping` blocks, so the curriculum follows whatever the shaping avoids, on
+// any map, labelled or not.
 // Starts and goals also obey the sampler's regions, clearance and minimum distance.
 // Immutable; the grids and the sampler must outlive it.
 class DetourStarts {
