@@ -3,6 +3,7 @@ add_library(lsnav_sim STATIC
   sim/clearance_grid.cc
   sim/corridor.cc
   sim/detour_starts.cc
+  sim/float_sort.cc
   sim/geodesic_field.cc
   sim/lidar.cc
   sim/map_geometry.cc
@@ -70,7 +71,7 @@ target_link_libraries(lsnav_actor PUBLIC lsnav_env lsnav_common PRIVATE lsnav_tr
 lsnav_add_test(actor_test SOURCES actor/actor_loop_test.cc actor/env_runner_test.cc actor/exploration_test.cc actor/auto_actor_id_test.cc actor/sequence_backlog_test.cc LIBS lsnav_actor LABELS sanitize)
 
 lsnav_add_test(sim_test
-  SOURCES sim/clearance_grid_test.cc sim/detour_starts_test.cc sim/geodesic_field_test.cc sim/lidar_test.cc sim/map_generator_test.cc sim/map_loader_test.cc
+  SOURCES sim/clearance_grid_test.cc sim/detour_starts_test.cc sim/float_sort_test.cc sim/geodesic_field_test.cc sim/lidar_test.cc sim/map_generator_test.cc sim/map_loader_test.cc
           sim/pose_sampler_test.cc sim/ray_caster_test.cc sim/svg_renderer_test.cc
           sim/trajectory_file_test.cc sim/world_test.cc
   LIBS lsnav_sim LABELS sanitize)

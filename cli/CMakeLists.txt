@@ -16,7 +16,7 @@ lsnav_add_test(launch_test SOURCES launch/actor_reports_test.cc launch/child_pro
   LIBS lsnav_launch LABELS sanitize)
 
 # Benchmarks stay out of the production libraries.
-add_library(lsnav_launch_bench STATIC launch/system_benchmark.cc)
+add_library(lsnav_launch_bench STATIC launch/restart_benchmark.cc launch/system_benchmark.cc)
 target_link_libraries(lsnav_launch_bench PUBLIC lsnav_launch)
 
 add_executable(lsnav lsnav_main.cc bench_command.cc calibrate_command.cc config_command.cc

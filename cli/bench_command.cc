@@ -9,6 +9,7 @@
 #include "actors/env/map_benchmark.h"
 #include "actors/sim/sim_benchmark.h"
 #include "actors/slam/scanmatch_benchmark.h"
+#include "cli/launch/restart_benchmark.h"
 #include "cli/launch/system_benchmark.h"
 #include "common/cli/command_line.h"
 #include "common/cli/json_output.h"
@@ -127,6 +128,17 @@ void PrintSystem(const proto::SystemBenchmark& r) {
               r.secure_weights_latency_p99_ms(), r.secure_weights_latency_samples());
 }
 
+void PrintRestart(const proto::RestartBenchmark& r) {
+  std::printf("map %s, actor 1 of 2 killed and started again %d times beside a training learner\n", r.map().c_str(),
+              r.restarts());
+  std::printf("  spawn to acting with weights, median %6.2f s (slowest %.2f s; each:", r.restart_seconds(),
+              r.restart_seconds_max());
+  for (double s : r.restart_seconds_each()) std::printf(" %.2f", s);
+  std::printf(")\n  spawn to environments built, median %6.2f s\n", r.ready_seconds());
+  std::printf("  restarts on stale weights %d; learner updates while restarting %ld\n", r.stale_restarts(),
+              static_cast<long>(r.updates_while_restarting()));
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App* app, int* exit_code) {
@@ -150,6 +162,10 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
         return true;
       },
       PrintLearner);
+  AddBenchmark<proto::RestartBenchmark>(bench, exit_code, "restart",
+                                        "an actor killed and started again beside a training learner: spawn to "
+                                        "acting with the current weights",
+                                        "--restarts", "restarts timed", 5, launch::RunRestartBenchmark, PrintRestart);
   auto repeats = std::make_shared<int>(3);
   auto security_keys = std::make_shared<std::string>();
   CLI::App* system = AddBenchmark<proto::SystemBenchmark>(

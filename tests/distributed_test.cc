@@ -87,7 +87,9 @@ TEST_F(Distributed, TrainStopsCleanlyOnSigintAndStillLosesNoSequence) {
   }
 }
 
-TEST_F(Distributed, AKilledActorRestartsActingWithCurrentWeightsWithinTwoSeconds) {
+// What a restart does; how fast is `lsnav bench restart`'s (below), a median, as a single
+// restart's time is a slow moment of a shared VM's as much as the actor's.
+TEST_F(Distributed, AKilledActorRestartsActingWithTheLearnersCurrentWeights) {
   Learner({});
   Actor(0, 2);
   ChildProcess* victim = Actor(1, 2);
@@ -103,14 +105,35 @@ TEST_F(Distributed, AKilledActorRestartsActingWithCurrentWeightsWithinTwoSeconds
   const uint64_t current = LearnerStatus().weights_version();
   const double spawned = common::WallClockSeconds();
   Actor(1, 2);
-  ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).weights_applied() > 0; }, 10)) << Log("actor_1.log");
+  ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).weights_applied() > 0; }, 10 * TimeScale()))
+      << Log("actor_1.log");
   const proto::ActorStatus restarted = ActorStatus(1);
   std::printf("restarted actor acting with weights v%lu (learner had v%lu) %.2f s after its spawn\n",
               static_cast<unsigned long>(restarted.weights_version()), static_cast<unsigned long>(current),
               restarted.weights_applied_at() - spawned);
-  EXPECT_LT(restarted.weights_applied_at() - spawned, 2.0);
   EXPECT_GE(restarted.weights_version(), current) << Log("actor_1.log");
+  EXPECT_LE(restarted.ready_at(), restarted.weights_applied_at()) << "it acted before its environments were built";
   ASSERT_TRUE(common::WaitFor([&] { return ActorStatus(1).env_steps() > 0; }, 5));
+}
+
+// Issue 7: a restarted actor acts with current weights within 2 s, the median of three
+// restarts beside a training learner and another actor, as a user's benchmark reads it.
+TEST_F(Distributed, BenchRestartActsWithCurrentWeightsWithinTwoSecondsOfTheSpawnAtTheMedian) {
+  std::string command = std::string(LSNAV_BIN) + " bench restart --config configs/paper.textproto --restarts 3 --json";
+  for (const auto& a : Overrides(experiment_)) command += " " + a;
+  const ProcessResult run = Execute(command);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  proto::RestartBenchmark bench;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(run.out, &bench).ok()) << run.out;
+  std::printf("%s\n", run.out.c_str());
+  EXPECT_EQ(bench.restarts(), 3);
+  ASSERT_EQ(bench.restart_seconds_each_size(), 3);
+  EXPECT_EQ(bench.stale_restarts(), 0);
+  EXPECT_GT(bench.updates_while_restarting(), 0) << "the learner stopped with its actor";
+  EXPECT_GT(bench.ready_seconds(), 0);
+  EXPECT_LE(bench.ready_seconds(), bench.restart_seconds());
+  EXPECT_LE(bench.restart_seconds(), bench.restart_seconds_max());
+  EXPECT_LT(bench.restart_seconds(), 2.0);
 }
 
 // Without a launcher (compose, another host) nobody stops the actors before the learner

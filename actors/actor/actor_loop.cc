@@ -39,6 +39,7 @@ ActorLoop::ActorLoop(const proto::ExperimentConfig& config, std::vector<std::sha
       identity.actor_id, config.seed() * 7919 + identity.actor_id,
       [this](common::Sequence&& sequence) { backlog_.Push(std::move(sequence)); },
       [this](const proto::EpisodeRecord& record, const proto::Trajectory& trajectory) { OnEpisode(record, trajectory); });
+  status_.set_ready_at(common::WallClockSeconds());
 }
 
 double ActorLoop::Seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }

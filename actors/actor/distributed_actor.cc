@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <future>
+
 #include "common/cli/json_output.h"
 #include "common/nn/network_layout.h"
 #include "common/transport/actor_report_channel.h"
@@ -70,6 +72,18 @@ std::unique_ptr<DistributedActor> DistributedActor::Create(const proto::Experime
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->status_path = status_path;
+  // The environments (maps, start samplers, the range noise's table, each robot's first
+  // scan) are most of a start's CPU, while the transport's start and discovery mostly
+  // wait: built side by side, a restarted actor acts sooner (`lsnav bench restart`). The
+  // loop only keeps the channels' addresses until Run. Declared after `impl`, the future
+  // is joined before `impl` goes on every return.
+  Impl* self = impl.get();
+  std::string env_error;
+  auto loop = std::async(std::launch::async, [&]() -> std::unique_ptr<ActorLoop> {
+    auto maps = env::NavMap::LoadTraining(config, &env_error);
+    if (maps.empty()) return nullptr;
+    return std::make_unique<ActorLoop>(config, std::move(maps), identity, self, self, [self] { self->Report(false); });
+  });
   const std::string name = "lsnav-actor-" + std::to_string(identity.actor_id);
   impl->participant = common::DdsParticipant::Create(config.transport(), config.experiment_id(), name, error);
   if (impl->participant == nullptr) return nullptr;
@@ -84,12 +98,11 @@ std::unique_ptr<DistributedActor> DistributedActor::Create(const proto::Experime
   if (impl->stats == nullptr) return nullptr;
   impl->reports = common::ActorReportPublisher::Create(impl->participant.get(), identity.actor_id, error);
   if (impl->reports == nullptr) return nullptr;
-  // The map after the transport: discovery and the late-joiner weights arrive while it
-  // loads (~0.2 s of a restarted actor's start).
-  auto maps = env::NavMap::LoadTraining(config, error);
-  if (maps.empty()) return nullptr;
-  Impl* self = impl.get();
-  impl->loop = std::make_unique<ActorLoop>(config, std::move(maps), identity, self, self, [self] { self->Report(false); });
+  impl->loop = loop.get();
+  if (impl->loop == nullptr) {
+    *error = env_error;
+    return nullptr;
+  }
   return std::unique_ptr<DistributedActor>(new DistributedActor(std::move(impl)));
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -96,8 +95,7 @@ NavMap::NavMap(const proto::Map& map, const proto::ExperimentConfig& config)
     const proto::ActorOptions& actor = config.actor();
     detour_starts_.emplace(sampler_, *unblocked_grid_, *shaping_grid_, actor.detour_start_radius_m(),
                            actor.has_detour_min_extra_m() ? actor.detour_min_extra_m() : sim::DetourStarts::kCorridorExtraM,
-                           actor.has_detour_max_extra_m() ? actor.detour_max_extra_m()
-                                                          : std::numeric_limits<double>::infinity());
+                           actor.has_detour_max_extra_m() ? actor.detour_max_extra_m() : sim::DetourStarts::kNoMaxExtra);
   }
 }
 

@@ -28,11 +28,12 @@ class DetourStarts {
   // `open` and `shaping` must share one layout (geometry, clearance, cell size) and differ
   // only in what `shaping` blocks.
   DetourStarts(const PoseSampler& sampler, const ClearanceGrid& open, const ClearanceGrid& shaping, double radius_m,
-               double min_extra_m = kCorridorExtraM,
-               double max_extra_m = std::numeric_limits<double>::infinity());
+               double min_extra_m = kCorridorExtraM, double max_extra_m = kNoMaxExtra);
 
   // metres: more than a step aside from a wall's weak spot (actor.detour_min_extra_m's default).
   static constexpr double kCorridorExtraM = 2.0;
+  // No bound on how much longer the way round may be (actor.detour_max_extra_m unset).
+  static constexpr double kNoMaxExtra = std::numeric_limits<double>::infinity();
 
   // False if the map has no such start, or no goal beyond one was found in a bounded
   // number of draws; the caller then draws an ordinary episode.

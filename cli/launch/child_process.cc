@@ -8,12 +8,17 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <thread>
 
 namespace lsnav::cli::launch {
 
 double CpuSeconds(const rusage& usage) {
   return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec * 1e-6;
+}
+
+std::string SiblingBinary(const std::string& name) {
+  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / name).string();
 }
 
 std::unique_ptr<ChildProcess> ChildProcess::Spawn(const std::string& name, const std::vector<std::string>& argv,

@@ -13,6 +13,9 @@ namespace lsnav::cli::launch {
 // User + system seconds of a getrusage()/wait4() report.
 double CpuSeconds(const rusage& usage);
 
+// The lsnav-learner or lsnav-actor built beside this executable.
+std::string SiblingBinary(const std::string& name);
+
 // A child process of the launcher: spawned with fork/exec, signalled, reaped with its
 // CPU time. Not thread-safe.
 class ChildProcess {

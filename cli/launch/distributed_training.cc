@@ -22,10 +22,7 @@ constexpr double kActorStopSeconds = 10;
 constexpr double kLearnerStopSeconds = 60;
 constexpr auto kSupervisionPeriod = std::chrono::milliseconds(100);
 
-// The lsnav-learner and lsnav-actor built beside this executable.
-std::string SiblingBinary(const std::string& name) {
-  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / name).string();
-}
+}  // namespace
 
 std::string ThisLaunchsExperiment(const std::string& id) {
   char host[64] = "host";
@@ -34,8 +31,6 @@ std::string ThisLaunchsExperiment(const std::string& id) {
   const std::string suffix = "-" + std::string(host).substr(0, 20) + "-" + std::to_string(getpid());
   return id.substr(0, 64 - suffix.size()) + suffix;
 }
-
-}  // namespace
 
 bool RunDistributedTraining(const proto::ExperimentConfig& base, const DistributedTrainingOptions& options,
                             const std::atomic<bool>& stop, DistributedTrainingResult* result, std::string* error) {

@@ -28,6 +28,9 @@ struct DistributedTrainingResult {
   std::vector<double> actor_cpu_seconds;
 };
 
+// `id` with this host's name and this process's id: a DDS partition of this launch's own.
+std::string ThisLaunchsExperiment(const std::string& id);
+
 // `lsnav train`: one lsnav-learner and `actors` lsnav-actor child processes on this host,
 // talking over Fast DDS on a partition of their own (the experiment id gets this
 // launch's host and pid). When the learner's budget is spent (or on SIGINT/SIGTERM,
