@@ -22,8 +22,6 @@ constexpr double kActorStopSeconds = 10;
 constexpr double kLearnerStopSeconds = 60;
 constexpr auto kSupervisionPeriod = std::chrono::milliseconds(100);
 
-}  // namespace
-
 std::string ThisLaunchsExperiment(const std::string& id) {
   char host[64] = "host";
   gethostname(host, sizeof(host) - 1);
@@ -32,21 +30,30 @@ std::string ThisLaunchsExperiment(const std::string& id) {
   return id.substr(0, 64 - suffix.size()) + suffix;
 }
 
-bool RunDistributedTraining(const proto::ExperimentConfig& base, const DistributedTrainingOptions& options,
-                            const std::atomic<bool>& stop, DistributedTrainingResult* result, std::string* error) {
-  const std::string dir = options.out_dir;
+}  // namespace
+
+std::string WriteLaunchConfig(const proto::ExperimentConfig& base, const std::string& dir,
+                              proto::ExperimentConfig* launched, std::string* error) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
     *error = dir + ": cannot create run directory (" + ec.message() + ")";
-    return false;
+    return "";
   }
-  proto::ExperimentConfig config = base;
-  config.set_experiment_id(ThisLaunchsExperiment(base.experiment_id()));
+  *launched = base;
+  launched->set_experiment_id(ThisLaunchsExperiment(base.experiment_id()));
   std::string text;
-  google::protobuf::TextFormat::PrintToString(config, &text);
-  const std::string config_path = dir + "/config.textproto";
-  if (!common::WriteFileAtomically(config_path, text, error)) return false;
+  google::protobuf::TextFormat::PrintToString(*launched, &text);
+  const std::string path = dir + "/config.textproto";
+  return common::WriteFileAtomically(path, text, error) ? path : "";
+}
+
+bool RunDistributedTraining(const proto::ExperimentConfig& base, const DistributedTrainingOptions& options,
+                            const std::atomic<bool>& stop, DistributedTrainingResult* result, std::string* error) {
+  const std::string dir = options.out_dir;
+  proto::ExperimentConfig config;
+  const std::string config_path = WriteLaunchConfig(base, dir, &config, error);
+  if (config_path.empty()) return false;
 
   const auto start = Clock::now();
   std::vector<std::string> learner_args = {SiblingBinary("lsnav-learner"), "--config", config_path, "--out", dir,

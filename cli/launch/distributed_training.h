@@ -28,8 +28,12 @@ struct DistributedTrainingResult {
   std::vector<double> actor_cpu_seconds;
 };
 
-// `id` with this host's name and this process's id: a DDS partition of this launch's own.
-std::string ThisLaunchsExperiment(const std::string& id);
+// Creates `dir` and writes into it, as config.textproto for the children to read,
+// `base` on a DDS partition of this launch's own (the experiment id gets this host's
+// name and this process's id). Returns that file's path and sets `*launched` to what it
+// wrote, or returns "" with `error` set.
+std::string WriteLaunchConfig(const proto::ExperimentConfig& base, const std::string& dir,
+                              proto::ExperimentConfig* launched, std::string* error);
 
 // `lsnav train`: one lsnav-learner and `actors` lsnav-actor child processes on this host,
 // talking over Fast DDS on a partition of their own (the experiment id gets this

@@ -1,6 +1,5 @@
 #include "cli/launch/restart_benchmark.h"
 
-#include <google/protobuf/text_format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,7 +14,6 @@
 #include "cli/launch/child_process.h"
 #include "cli/launch/distributed_training.h"
 #include "common/cli/json_output.h"
-#include "common/io/output_file.h"
 #include "common/math/statistics.h"
 #include "common/math/wall_clock.h"
 #include "lsnav/proto/episode.pb.h"
@@ -114,18 +112,9 @@ bool RunRestartBenchmark(const proto::ExperimentConfig& base, int restarts, prot
                          std::string* error) {
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("lsnav-bench-restart-" + std::to_string(getpid()))).string();
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    *error = "bench restart: cannot create " + dir + " (" + ec.message() + ")";
-    return false;
-  }
-  proto::ExperimentConfig config = base;
-  config.set_experiment_id(ThisLaunchsExperiment(base.experiment_id()));
-  std::string text;
-  google::protobuf::TextFormat::PrintToString(config, &text);
-  const std::string config_path = dir + "/config.textproto";
-  if (!common::WriteFileAtomically(config_path, text, error)) return false;
+  proto::ExperimentConfig config;
+  const std::string config_path = WriteLaunchConfig(base, dir, &config, error);
+  if (config_path.empty()) return false;
 
   std::vector<double> restart_seconds, ready_seconds;
   {
@@ -185,7 +174,8 @@ bool RunRestartBenchmark(const proto::ExperimentConfig& base, int restarts, prot
   r->set_restart_seconds(common::Quantile(restart_seconds, 0.5));
   r->set_restart_seconds_max(*std::max_element(restart_seconds.begin(), restart_seconds.end()));
   r->set_ready_seconds(common::Quantile(ready_seconds, 0.5));
-  std::filesystem::remove_all(dir, ec);
+  std::error_code ignored;  // a scratch directory left behind is only disk
+  std::filesystem::remove_all(dir, ignored);
   return true;
 }
 
