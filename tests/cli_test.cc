@@ -135,6 +135,15 @@ TEST(Cli, UnknownFlagGivesOneLineAndFails) {
   }
 }
 
+// Each restart takes seconds of a learner's budget sized by the count, so the count is
+// bounded before anything is spawned.
+TEST(Cli, BenchRestartRefusesACountOutOfRangeInOneLine) {
+  const ProcessResult run = Execute(kLsnav + " bench restart --restarts 101");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(CountLines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("--restarts wants 1 to 100, got 101"), std::string::npos) << run.out;
+}
+
 // (Their good runs are in distributed_test.)
 TEST(Cli, ActorAndLearnerRejectABadConfigInOneLine) {
   for (const std::string& bin : {std::string(LSNAV_ACTOR_BIN), std::string(LSNAV_LEARNER_BIN)}) {

@@ -25,6 +25,7 @@ constexpr int kVictim = 1;  // actor 0 keeps acting throughout, as a fleet's oth
 constexpr double kWarmUpSeconds = 120;  // discovery and the first updates, on a loaded VM
 constexpr double kRestartTimeoutSeconds = 30;
 constexpr auto kPoll = std::chrono::milliseconds(10);
+constexpr int kMaxRestarts = 100;  // each takes a few seconds; the learner's budget is sized by it
 
 // Polls `done` until it holds or `seconds` pass.
 bool Await(const std::function<bool()>& done, double seconds) {
@@ -110,6 +111,10 @@ class Fleet {
 
 bool RunRestartBenchmark(const proto::ExperimentConfig& base, int restarts, proto::RestartBenchmark* r,
                          std::string* error) {
+  if (restarts < 1 || restarts > kMaxRestarts) {
+    *error = "bench restart: --restarts wants 1 to " + std::to_string(kMaxRestarts) + ", got " + std::to_string(restarts);
+    return false;
+  }
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("lsnav-bench-restart-" + std::to_string(getpid()))).string();
   proto::ExperimentConfig config;
