@@ -82,14 +82,15 @@ TEST(QNetwork, FlatWeightsRoundTrip) {
   EXPECT_NE(flat, b->ToFlat(layout));
   b->FromFlat(layout, flat);
   EXPECT_EQ(flat, b->ToFlat(layout));
-  EXPECT_EQ(layout.num_floats(), 4 * 128 * (74 + 128) + 8 * 128 + 128 * 128 + 128 + 64 * 128 + 64 + 5 * 64 + 5);
+  const int h = options.lstm_hidden_size();
+  EXPECT_EQ(layout.num_floats(), 4 * h * (74 + h) + 8 * h + 128 * h + 128 + 64 * 128 + 64 + 5 * 64 + 5);
 }
 
 TEST(NetworkLayout, HashDependsOnShapesAndBeamEncoding) {
   proto::NetworkOptions options = Options(true);
   const uint64_t paper = common::NetworkLayout(options).hash();
   EXPECT_EQ(paper, common::NetworkLayout(options).hash());
-  options.set_lstm_hidden_size(64);
+  options.set_lstm_hidden_size(2 * options.lstm_hidden_size());
   EXPECT_NE(paper, common::NetworkLayout(options).hash());
   options = Options(false);
   EXPECT_NE(paper, common::NetworkLayout(options).hash());

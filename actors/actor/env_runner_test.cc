@@ -43,10 +43,13 @@ std::vector<proto::EpisodeRecord> Episodes(const proto::ExperimentConfig& config
   return records;
 }
 
-// The scenario names of the episodes on `corridor` with the detour curriculum at `fraction`.
+// The scenario names of the episodes on `corridor` with the corridors' detour curriculum
+// (the default bounds, not the shipped step aside) at `fraction`.
 std::vector<std::string> EpisodeScenarios(double fraction, int episodes) {
-  const auto config = Config(
+  auto config = Config(
       {"actor.detour_start_fraction=" + std::to_string(fraction), "actor.detour_start_radius_m=3"});
+  config.mutable_actor()->clear_detour_min_extra_m();
+  config.mutable_actor()->clear_detour_max_extra_m();
   std::vector<std::string> scenarios;
   for (const proto::EpisodeRecord& record : Episodes(config, episodes)) {
     scenarios.push_back(record.scenario());

@@ -15,7 +15,10 @@ namespace {
 
 constexpr int kStraight = 2;  // angular velocity 0 in the paper's action set
 
-proto::ExperimentConfig Config(const std::vector<std::string>& overrides = {}) {
+// The actors' detour curriculum is off: NavEnv never draws it, and the tests set shapings
+// it does not go with.
+proto::ExperimentConfig Config(std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(), "actor.detour_start_fraction=0");
   proto::ExperimentConfig config;
   std::string error;
   EXPECT_TRUE(common::LoadExperimentConfig(common::kDefaultConfigPath, overrides, &config, &error)) << error;

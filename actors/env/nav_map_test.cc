@@ -118,9 +118,13 @@ TEST(NavMap, TheLocalisableMarginKeepsThePathOffAWeakPlacesEdge) {
 
 TEST(NavMap, TheDetourCurriculumStartsAtTheMouthsOfCorridorsNobodyLabelledForIt) {
   proto::ExperimentConfig config = Config();  // the shipped TRUE_LOCALISABLE_GEODESIC
+  config.mutable_actor()->set_detour_start_fraction(0);
   EXPECT_EQ(NavMap(LocalisableMap("train")->map(), config).detour_starts(), nullptr);
+  // The corridors' curriculum: the shipped one's bounds (a step aside) unset.
   config.mutable_actor()->set_detour_start_fraction(0.25);
   config.mutable_actor()->set_detour_start_radius_m(3);
+  config.mutable_actor()->clear_detour_min_extra_m();
+  config.mutable_actor()->clear_detour_max_extra_m();
   const NavMap map(LocalisableMap("train")->map(), config);
   ASSERT_NE(map.detour_starts(), nullptr);
   std::mt19937_64 rng(2);

@@ -100,6 +100,7 @@ TEST(ConfigValidator, TheShapingClearanceKeepsTheDoorsOpen) {
 TEST(ConfigValidator, TheDetourCurriculumNeedsAShapingThatKeepsOutOfPlacesAndARadius) {
   auto config = PaperConfig();
   config.mutable_actor()->set_detour_start_fraction(0.25);
+  config.mutable_actor()->set_detour_start_radius_m(0);
   EXPECT_EQ(OnlyError(config), "actor.detour_start_radius_m: must be in (0, 10] with a detour_start_fraction, got 0");
   config.mutable_actor()->set_detour_start_radius_m(3);
   EXPECT_TRUE(ValidateExperimentConfig(config).empty());
@@ -116,6 +117,7 @@ TEST(ConfigValidator, TheDetourCurriculumsBoundsAreStatedTogetherInOrder) {
   auto config = PaperConfig();
   config.mutable_actor()->set_detour_start_fraction(0.25);
   config.mutable_actor()->set_detour_start_radius_m(3);
+  config.mutable_actor()->clear_detour_min_extra_m();
   config.mutable_actor()->set_detour_max_extra_m(1);
   EXPECT_EQ(OnlyError(config), "actor.detour_max_extra_m: needs detour_min_extra_m set too");
   config.mutable_actor()->set_detour_min_extra_m(1);

@@ -26,6 +26,18 @@ void ClearRepeatedFieldsSetIn(const google::protobuf::Message& top, google::prot
   }
 }
 
+// Without detour starts their radius and bounds shape nothing. They are dropped wherever a
+// file or the overrides leave the fraction at 0, so that an experiment can turn the
+// curriculum off over a base that has it and still be the config, with the one hash, it
+// was before the base had it; an experiment over that one which turns the curriculum on
+// again starts from the unset bounds (an optional field cannot be unset in text).
+void DropDetourShapeWithoutDetourStarts(proto::ActorOptions* actor) {
+  if (actor->detour_start_fraction() > 0) return;
+  actor->clear_detour_start_radius_m();
+  actor->clear_detour_min_extra_m();
+  actor->clear_detour_max_extra_m();
+}
+
 // The file over its bases. Its text is merged into the base, not its parsed message, so
 // that a field it sets to its default value ("lost_termination: false") still replaces
 // the base's (proto3 does not record that a scalar was set).
@@ -36,6 +48,7 @@ bool ReadWithBases(const std::string& path, int depth, proto::ExperimentConfig* 
   if (!ReadConfigText(resolved, &text, error) || !MergeTextProto(text, resolved, &file, error)) return false;
   if (file.base().empty()) {
     *config = std::move(file);
+    DropDetourShapeWithoutDetourStarts(config->mutable_actor());
     return true;
   }
   if (depth >= kMaxBaseDepth) {
@@ -46,6 +59,7 @@ bool ReadWithBases(const std::string& path, int depth, proto::ExperimentConfig* 
   ClearRepeatedFieldsSetIn(file, config);
   if (!MergeTextProto(text, resolved, config, error)) return false;
   config->clear_base();
+  DropDetourShapeWithoutDetourStarts(config->mutable_actor());
   return true;
 }
 
@@ -59,6 +73,7 @@ void DropTrainingMapsThatNameOnlyTheMap(proto::SimulatorOptions* simulator) {
   simulator->clear_training_maps();
 }
 
+
 }  // namespace
 
 bool LoadExperimentConfig(const std::string& path, const std::vector<std::string>& overrides,
@@ -68,6 +83,7 @@ bool LoadExperimentConfig(const std::string& path, const std::vector<std::string
     if (!ApplyOverride(assignment, config, error)) return false;
   }
   DropTrainingMapsThatNameOnlyTheMap(config->mutable_simulator());
+  DropDetourShapeWithoutDetourStarts(config->mutable_actor());
   const std::vector<std::string> problems = ValidateExperimentConfig(*config);
   if (problems.empty()) return true;
   // One line, however many problems: the first few, then how many more.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "common/config/provenance.h"
 #include "tests/temp_path.h"
@@ -80,6 +81,36 @@ TEST(ExperimentConfig, TrainingMapsThatNameOnlyTheMapAreTheMapAlone) {
   EXPECT_EQ(several.simulator().training_maps_size(), 2);
   ASSERT_TRUE(LoadExperimentConfig(kDefaultConfigPath, {}, &several, &error)) << error;
   EXPECT_EQ(several.simulator().training_maps_size(), 64);
+}
+
+TEST(ExperimentConfig, DetourStartsTurnedOffLeaveNoShapeBehind) {
+  const auto hash_of = [](const std::string& path, std::vector<std::string> overrides) {
+    proto::ExperimentConfig config;
+    std::string error;
+    EXPECT_TRUE(LoadExperimentConfig(path, overrides, &config, &error)) << error;
+    return std::make_pair(ConfigHash(config), config.actor());
+  };
+  const std::vector<std::string> run = {"seed=1", "transport.udp_interfaces=127.0.0.1"};
+  // The shipped config has the curriculum; `full_n3_lstm128` turns it off over it and is
+  // the config `full` seed 1 recorded before the shipped one had it
+  // (docs/results/full_n3_lstm128/runs/full_s1.json).
+  const auto [shipped_hash, shipped] = hash_of(kDefaultConfigPath, {});
+  EXPECT_GT(shipped.detour_start_fraction(), 0);
+  EXPECT_TRUE(shipped.has_detour_max_extra_m());
+  const auto [off_hash, off] = hash_of("configs/experiments/full_n3_lstm128.textproto", run);
+  EXPECT_EQ(off_hash, "766c39f2854c870a");
+  EXPECT_EQ(off.detour_start_radius_m(), 0);
+  EXPECT_FALSE(off.has_detour_min_extra_m());
+  EXPECT_FALSE(off.has_detour_max_extra_m());
+  // Turned on again over it (`detour_starts`, through `single_map`), the bounds start unset:
+  // its seed 1 recorded this (docs/results/single_map/runs/detour_starts_s1.json).
+  const auto [on_hash, on] = hash_of("configs/experiments/detour_starts.textproto", run);
+  EXPECT_EQ(on_hash, "74dcab8d8ce96d6b");
+  EXPECT_FALSE(on.has_detour_max_extra_m());
+  // An override that turns it off drops the shape too, and one that only moves the shape
+  // keeps it.
+  EXPECT_FALSE(hash_of(kDefaultConfigPath, {"actor.detour_start_fraction=0"}).second.has_detour_min_extra_m());
+  EXPECT_EQ(hash_of(kDefaultConfigPath, {"actor.detour_max_extra_m=2"}).second.detour_max_extra_m(), 2);
 }
 
 TEST(ExperimentConfig, EveryShippedExperimentLoadsAndIsNamedAfterItsFile) {
