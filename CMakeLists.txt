@@ -36,7 +36,7 @@ include(GoogleTest)
 # Registers one GoogleTest executable per module with CTest. Label `sanitize`: the subset
 # scripts/sanitize.sh runs under the sanitizers; FASTDDS: it creates DDS writers.
 function(lsnav_add_test name)
-  cmake_parse_arguments(ARG "FASTDDS" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "FASTDDS" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
   # One cache directory per build: a build's tests share the localisable field (and a
@@ -47,6 +47,9 @@ function(lsnav_add_test name)
   endif()
   if(ARG_FASTDDS)
     list(APPEND properties ENVIRONMENT_MODIFICATION "${LSNAV_FASTDDS_ASAN_ENV}")
+  endif()
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT_MODIFICATION "${ARG_ENVIRONMENT}")
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES ${properties})

@@ -6,8 +6,10 @@
 # be reported. Any report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The one third-party finding (inside Fast DDS) is turned off where it fires, with its
-# reason, in CMakeLists.txt (LSNAV_FASTDDS_ASAN_ENV); nothing else is suppressed.
+# The two third-party findings are turned off where they fire, with their reasons: one
+# inside Fast DDS (CMakeLists.txt, LSNAV_FASTDDS_ASAN_ENV) and a leak inside libtorch on
+# malformed checkpoints, for fuzz_test alone (tests/lsan_libtorch.supp); nothing else is
+# suppressed.
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Waiting bounds in the tests stretch by this factor (tests/time_scale.h).

@@ -24,7 +24,9 @@ if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
 endif()
 
 # Deterministic mutations of every loader and sample check (the hostile-input issue).
-lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES} LABELS sanitize)
+# libtorch leaks on some mutated checkpoints; lsan_libtorch.supp says where and why.
+lsnav_add_test(fuzz_test SOURCES fuzz_test.cc LIBS lsnav_env lsnav_learner ${TORCH_LIBRARIES} LABELS sanitize
+               ENVIRONMENT "LSAN_OPTIONS=set:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_libtorch.supp")
 
 # The install script is idempotent: after the build it finds everything installed.
 add_test(NAME install_deps_is_idempotent COMMAND ${PROJECT_SOURCE_DIR}/scripts/install-deps.sh)

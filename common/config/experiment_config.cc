@@ -73,7 +73,6 @@ void DropTrainingMapsThatNameOnlyTheMap(proto::SimulatorOptions* simulator) {
   simulator->clear_training_maps();
 }
 
-
 }  // namespace
 
 bool LoadExperimentConfig(const std::string& path, const std::vector<std::string>& overrides,
